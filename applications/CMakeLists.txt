@@ -1,0 +1,5 @@
+add_subdirectory(preProcessing/blockParticles)
+add_subdirectory(solvers/sphFsiFoam)
+add_subdirectory(postProcessing/probeHistory)
+add_subdirectory(postProcessing/crackSample)
+add_subdirectory(utilities/sphDictionary)

@@ -1,0 +1,6 @@
+add_subdirectory(sphCore)
+add_subdirectory(dictionary)
+add_subdirectory(appCommon)
+add_subdirectory(caseIO)
+add_subdirectory(particleGeneration)
+add_subdirectory(solver)

@@ -1,0 +1,31 @@
+# Test suite: GoogleTest executables registered with CTest.
+# Labels: unit, regression, tutorial, gpu. CI runs everything but 'gpu'
+# (ctest -LE gpu); the GPU machine runs 'ctest -L gpu' (bin/gpuCheck).
+include(GoogleTest)
+
+# sph_add_gtest(<name> SOURCES ... LIBS ... LABELS ... [TIMEOUT s])
+function(sph_add_gtest name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    SPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SPH_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  gtest_discover_tests(${name}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(dir
+    unit/sphCore unit/dictionary unit/caseIO unit/particleGeneration
+    unit/fluid unit/solid unit/solver
+    regression tutorials applications paraview gpu fuzz)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
