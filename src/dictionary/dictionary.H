@@ -7,6 +7,13 @@
 // (relative to the including file), #includeIfPresent, #includeEtc (from the
 // suite's etc/); $var, ${var}, scoped $a/b, $../x, $:top.x; $dict; splicing;
 // #remove; #eval{ } arithmetic; dimensioned values [0 1 -1 0 0 0 0] v.
+//
+// Expansion happens while reading: a Dictionary holds plain values only.
+// '$a/b' is entry b of sub-dictionary a, a searched from the current scope
+// upward; '$../x' starts in the parent; '$:a.b' and '$/a/b' at the top.
+// A later entry replaces an earlier one of the same keyword; two
+// sub-dictionaries of the same keyword merge. Guards: 64 levels of nesting,
+// 16 nested #includes, 1e6 tokens of $var expansion, 16 MiB per file.
 #pragma once
 #include "sphCore/fatalError.H"
 #include <array>
@@ -54,6 +61,13 @@ class Dictionary
 {
 public:
     Dictionary() = default;
+    // Copies are deep and detached (no parent); moves keep the parent.
+    Dictionary(const Dictionary& other);
+    Dictionary(Dictionary&& other) noexcept;
+    Dictionary& operator=(const Dictionary& other);
+    Dictionary& operator=(Dictionary&& other) noexcept;
+    ~Dictionary() = default;
+
     // Reads and fully expands a file (includes, $vars, #eval, #remove).
     // etcDir: the directory #includeEtc searches (default: SPH_ETC_DIR env or the
     // etc/ compiled into the build). Errors throw FatalError with file:line.
@@ -66,6 +80,11 @@ public:
     const std::string& scopeName() const { return scope_; }
     const std::string& fileName() const { return file_; }
     SourceLocation where() const { return where_; }
+    // The FoamFile header of the top-level file (nullptr if it had none);
+    // kept apart from the entries, as OpenFOAM does, and written by toString().
+    const Dictionary* header() const { return header_.get(); }
+    // "dictionary 'solids/plate' of <file>" or "top-level dictionary of <file>"
+    std::string describe() const;
 
     // --- look-up ------------------------------------------------------------
     bool found(const std::string& key) const;           // key in this dictionary
@@ -73,6 +92,7 @@ public:
     const Entry* findEntry(const std::string& key) const;  // nullptr if absent
     const Entry& entry(const std::string& key) const;      // error if absent
     std::vector<std::string> keys() const;                 // in file order
+    const std::vector<Entry>& entries() const { return entries_; }  // in file order
     const Dictionary& subDict(const std::string& key) const;  // error if absent or not a dict
     Dictionary* subDictPtr(const std::string& key);            // nullptr if absent
 
@@ -123,13 +143,20 @@ public:
     std::string toString() const;
     // text of one entry's value ("0.001", "(0 0 -9.81)", or the sub-dict block)
     static std::string valueText(const Entry& e);
+    // Writes toString() to path through a temporary file and a rename, so a
+    // failed write never leaves a half-written file.
+    void writeFile(const std::string& path) const;
 
 private:
     friend class DictionaryParser;
+    void adoptChildren();                      // children's parent_ := this
+    void rescope(const std::string& scope);    // rename this scope and below
+    Dictionary* descend(const std::string& scopedKey, std::string& leaf, bool create);
     std::string scope_, file_;
     SourceLocation where_;
     std::vector<Entry> entries_;
     Dictionary* parent_ = nullptr;
+    std::shared_ptr<Dictionary> header_;
 };
 
 // Closest string to 'word' among 'candidates' by edit distance ("" if none is close).

@@ -1,1 +1,4 @@
-# placeholder
+# Box-lattice particle generation for blockParticles: geometry, precedence,
+# initial state, the reading of system/blockParticlesDict, and the case summary.
+add_library(sphParticleGeneration STATIC generateParticles.cpp readBlockParticlesDict.cpp caseSummary.cpp)
+target_link_libraries(sphParticleGeneration PUBLIC sphCore sphDictionary)

@@ -24,6 +24,13 @@ __global__ void forEachKernel(std::size_t n, F f)
     if (i < n) f(i);
 }
 
+template <class T> struct FillFunctor
+{
+    T* dst;
+    T value;
+    __device__ void operator()(std::size_t i) const { dst[i] = value; }
+};
+
 struct CudaExec
 {
     static constexpr const char* name = "gpu";
@@ -81,12 +88,5 @@ struct CudaExec
                                         thrust::counting_iterator<std::size_t>(n), f, init, op);
     }
     static void synchronize() { cudaCheck(cudaDeviceSynchronize(), "cudaDeviceSynchronize"); }
-
-private:
-    template <class T> struct FillFunctor
-    {
-        T* dst; T value;
-        __device__ void operator()(std::size_t i) const { dst[i] = value; }
-    };
 };
 }

@@ -1,1 +1,2 @@
-# placeholder
+add_executable(blockParticles blockParticles.cpp)
+target_link_libraries(blockParticles PRIVATE sphParticleGeneration sphCaseIO sphAppCommon)

@@ -1,1 +1,2 @@
-# placeholder
+add_executable(sphFsiFoam sphFsiFoam.cpp)
+target_link_libraries(sphFsiFoam PRIVATE sphSolver sphAppCommon)

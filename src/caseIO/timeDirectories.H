@@ -1,0 +1,37 @@
+// Time directories of a case, OpenFOAM layout: <case>/0, <case>/0.05,
+// <case>/1e-05 ... each holding the particle state file particles.h5
+// (stateFile.H). Other folders (constant, system, postProcessing) and time
+// folders without a complete particles.h5 (e.g. only a leftover .tmp of a
+// killed run) are not times.
+#pragma once
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace sph
+{
+inline constexpr const char* stateFileName = "particles.h5";
+
+// OpenFOAM's general time format: like printf("%.<precision>g"), trailing
+// zeros dropped, "0" for zero (also -0). 0.05 -> "0.05", 1e-5 -> "1e-05",
+// 1.5 -> "1.5", 100 -> "100". FatalError for non-finite t or precision
+// outside 1..17.
+std::string timeName(double t, int precision = 6);
+
+// <caseDir>/<timeName>/particles.h5
+std::string stateFilePath(const std::string& caseDir, const std::string& timeName);
+
+// (time value, folder name) of every time folder holding particles.h5,
+// sorted by time. FatalError if caseDir is not a directory.
+std::vector<std::pair<double, std::string>> listTimes(const std::string& caseDir);
+
+// The last entry of listTimes; FatalError naming caseDir if there is none.
+std::pair<double, std::string> latestTime(const std::string& caseDir);
+
+// controlDict purgeWrite: keep the `keep` latest time folders and delete the
+// older ones. The folder named startTimeName (the time the run started from)
+// is never deleted and does not count. keep <= 0 deletes nothing (purgeWrite 0).
+// Returns the names of the deleted folders, oldest first.
+std::vector<std::string> purgeOldTimes(const std::string& caseDir, int keep,
+                                       const std::string& startTimeName = "");
+}

@@ -1,0 +1,25 @@
+// ParaView entry file of a case: an XDMF 2 temporal collection with one
+// Polyvertex grid per time folder (timeDirectories.H), whose geometry is the
+// "position" field and whose attributes are all fields, referenced in the
+// HDF5 state files by relative path (e.g. 0.05/particles.h5:/fields/pressure),
+// so the case directory can be moved or copied as a whole.
+// Attribute types: 1 component Scalar, 3 Vector, 6 Tensor6, 9 Tensor, any
+// other count Matrix; int8/int32/int64 fields keep their integer types
+// (ParaView: vtkCharArray, vtkIntArray, vtkLongArray).
+// A 6-component field must hold a symmetric tensor in XDMF's Tensor6 order
+// xx, xy, xz, yy, yz, zz; ParaView expands it to 9 components.
+// ParaView 5.11: open it with the "XDMF Reader" (Python: XDMFReader, the
+// legacy Xdmf2 reader), as tests/paraview/renderState.py does. It turns the
+// Polyvertex topology into one vertex cell per particle, so the particles
+// render. Xdmf3ReaderS/T read points and arrays but make no cells for a
+// Polyvertex grid without connectivity, so nothing is drawn: do not use them.
+#pragma once
+#include <string>
+
+namespace sph
+{
+// Scans the time folders of caseDir and writes <caseDir>/<fileName> atomically
+// (temporary + rename). FatalError if there is no time, or a state file lacks
+// a 3-component "position" field or cannot be read.
+void writeXdmfSeries(const std::string& caseDir, const std::string& fileName);
+}

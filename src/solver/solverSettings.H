@@ -1,0 +1,54 @@
+// Everything the particle engine needs to know about a case, as plain values
+// (read on the host from the case's dictionaries by readSolverSettings()).
+#pragma once
+#include "sphCore/hostDevice.H"
+#include "sphCore/vec3.H"
+#include "fluid/continuity.H"
+#include <string>
+#include <vector>
+
+namespace sph
+{
+// Run-time selected model of how fluid particles move (system/sphSchemes,
+// fluid { type ...; }).
+enum class FluidModel
+{
+    freeFall,           // ballistic: gravity only, no particle interaction
+    weaklyCompressible  // WCSPH of the paper's section 2
+};
+
+// A material of constant/physicalProperties (fluid entries used so far).
+struct Material
+{
+    std::string name;
+    bool isFluid = false;
+    double rho0 = 1000;  // reference density [kg/m^3]
+    double c0 = 0;       // artificial sound speed [m/s]
+    double mu = 0;       // dynamic viscosity [Pa s]
+};
+
+struct SolverSettings
+{
+    std::string caseDir;
+    double dp = 0;           // initial particle spacing (blockParticlesDict)
+    double hOverDp = 1.3;    // smoothing length ratio (sphSchemes)
+    double h() const { return hOverDp * dp; }
+    double supportRadius() const { return 2 * h(); }  // Wendland C2 support
+    Vec3T<double> gravity;   // constant/physicalProperties
+    Vec3T<double> domainMin, domainMax;  // particles leaving the box are removed
+
+    FluidModel fluidModel = FluidModel::weaklyCompressible;
+    DensityDiffusion densityDiffusion = DensityDiffusion::fourtakas;  // eq. (5)
+    double delta = 0.1;            // delta-SPH coefficient
+    bool viscous = true;           // viscous stress tau of eq. (3) (laminar), mu from the material
+    bool artificialViscosity = true;  // Monaghan pi_ij, eqs. (7)-(8)
+    double beta1 = 0.03, beta2 = 0;   // paper's water values
+    int fluidMaterial = -1;        // index of the (single) fluid material, -1 if none
+    const Material& fluid() const { return materials.at(std::size_t(fluidMaterial)); }
+    std::vector<Material> materials;     // index = the particles' "material" field
+};
+
+// Reads system/sphSchemes, constant/physicalProperties and the domain and dp
+// of system/blockParticlesDict.
+SolverSettings readSolverSettings(const std::string& caseDir);
+}

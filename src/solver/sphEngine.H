@@ -1,0 +1,298 @@
+// SphEngine<Exec>: the particle engine written once for both backends.
+// Every loop is a functor launched through Exec::forEach, so the CPU and the
+// GPU run the same arithmetic.
+#pragma once
+#include "fluidRates.H"
+#include "integration/predictorCorrector.H"
+#include "particleEngine.H"
+#include "sphCore/deviceFields.H"
+#include "sphCore/neighbourGrid.H"
+#include "sphCore/particleKind.H"
+#include <chrono>
+
+namespace sph
+{
+namespace engineDetail
+{
+// Positions, velocities and densities of all particles (SoA pointers).
+struct MotionView
+{
+    real *x, *y, *z, *vx, *vy, *vz, *rho;
+    const std::int8_t* kind;
+    const std::int32_t* tag;
+    SPH_HD bool moves(std::size_t i) const
+    {
+        return kind[i] != std::int8_t(ParticleKind::wall) && !(tag[i] & tagClamped);
+    }
+};
+
+// Rates of change of one evaluation: acceleration and density rate.
+struct RateView
+{
+    real *ax, *ay, *az, *drho;
+};
+
+// The state at the start of the step, kept for the corrector.
+struct StartView
+{
+    real *x, *y, *z, *vx, *vy, *vz, *rho;
+};
+
+struct SaveStart
+{
+    MotionView m;
+    StartView s;
+    SPH_HD void operator()(std::size_t i) const
+    {
+        s.x[i] = m.x[i]; s.y[i] = m.y[i]; s.z[i] = m.z[i];
+        s.vx[i] = m.vx[i]; s.vy[i] = m.vy[i]; s.vz[i] = m.vz[i];
+        s.rho[i] = m.rho[i];
+    }
+};
+
+// Free fall: gravity on fluid particles, nothing on walls and solids.
+struct GravityRates
+{
+    const std::int8_t* kind;
+    RateView r;
+    real gx, gy, gz;
+    SPH_HD void operator()(std::size_t i) const
+    {
+        const bool fluid = kind[i] == std::int8_t(ParticleKind::fluid);
+        r.ax[i] = fluid ? gx : real(0);
+        r.ay[i] = fluid ? gy : real(0);
+        r.az[i] = fluid ? gz : real(0);
+        r.drho[i] = 0;
+    }
+};
+
+// Algorithm 1 predictor (corrector = false) or corrector followed by the
+// final extrapolation (corrector = true).
+struct AdvanceHalfStep
+{
+    MotionView m;
+    StartView s;
+    RateView r;
+    HalfStep half;
+    bool corrector;
+    SPH_HD void operator()(std::size_t i) const
+    {
+        if (!m.moves(i)) return;
+        const real vxh = half(s.vx[i], r.ax[i]), vyh = half(s.vy[i], r.ay[i]), vzh = half(s.vz[i], r.az[i]);
+        const real rhoh = half(s.rho[i], r.drho[i]);
+        // predictor moves with v^n, corrector with the corrected v^{n+1/2}
+        const real ux = corrector ? vxh : s.vx[i], uy = corrector ? vyh : s.vy[i], uz = corrector ? vzh : s.vz[i];
+        const real xh = half(s.x[i], ux), yh = half(s.y[i], uy), zh = half(s.z[i], uz);
+        if (!corrector)
+        {
+            m.vx[i] = vxh; m.vy[i] = vyh; m.vz[i] = vzh;
+            m.x[i] = xh; m.y[i] = yh; m.z[i] = zh;
+            m.rho[i] = rhoh;
+            return;
+        }
+        m.vx[i] = HalfStep::extrapolate(vxh, s.vx[i]);
+        m.vy[i] = HalfStep::extrapolate(vyh, s.vy[i]);
+        m.vz[i] = HalfStep::extrapolate(vzh, s.vz[i]);
+        m.x[i] = HalfStep::extrapolate(xh, s.x[i]);
+        m.y[i] = HalfStep::extrapolate(yh, s.y[i]);
+        m.z[i] = HalfStep::extrapolate(zh, s.z[i]);
+        m.rho[i] = HalfStep::extrapolate(rhoh, s.rho[i]);
+    }
+};
+
+struct SpeedSquared
+{
+    const real *vx, *vy, *vz;
+    SPH_HD real operator()(std::size_t i) const { return vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]; }
+};
+
+struct MaxOf
+{
+    SPH_HD real operator()(real a, real b) const { return a > b ? a : b; }
+};
+}
+
+template <class Exec>
+class SphEngine final : public ParticleEngine
+{
+public:
+    SphEngine(const SolverSettings& settings, const ParticleFields& initial)
+        : settings_(settings),
+          grid_(Vec3(real(settings.domainMin.x), real(settings.domainMin.y), real(settings.domainMin.z)),
+                Vec3(real(settings.domainMax.x), real(settings.domainMax.y), real(settings.domainMax.z)),
+                real(settings.supportRadius()))
+    {
+        fields_.upload(initial);
+        const std::size_t n = fields_.count();
+        for (auto* a : {&start_, &velocityStart_}) a->resize(3 * n);
+        densityStart_.resize(n);
+        acceleration_.resize(3 * n);
+        densityRate_.resize(n);
+        if (settings.fluidModel == FluidModel::weaklyCompressible && settings.viscous)
+        {
+            viscousStress_.resize(6 * n);
+            noSlipVelocity_.resize(3 * n);
+        }
+    }
+
+    std::string backend() const override { return Exec::name; }
+    std::string description() const override { return Exec::description(); }
+    std::size_t particleCount() const override { return fields_.count(); }
+    std::size_t deviceBytes() const override
+    {
+        return fields_.deviceBytes() + grid_.deviceBytes() + start_.bytes() + velocityStart_.bytes() +
+               densityStart_.bytes() + acceleration_.bytes() + densityRate_.bytes() + viscousStress_.bytes() +
+               noSlipVelocity_.bytes();
+    }
+
+    void step(double deltaT) override
+    {
+        using namespace engineDetail;
+        const std::size_t n = fields_.count();
+        timed("neighbourSearch", [&] {
+            const CellIndex* order = grid_.build(fields_.template get<real>(fieldName::position, 0),
+                                                 fields_.template get<real>(fieldName::position, 1),
+                                                 fields_.template get<real>(fieldName::position, 2), n);
+            fields_.reorder(order);
+        });
+        const MotionView m = motion();
+        const StartView s = startView();
+        const RateView r = rates();
+        const HalfStep half{real(0.5 * deltaT)};
+        timed("integration", [&] { Exec::forEach(n, SaveStart{m, s}); });
+        evaluateRates(m, r);
+        timed("integration", [&] { Exec::forEach(n, AdvanceHalfStep{m, s, r, half, false}); });
+        evaluateRates(m, r);
+        timed("integration", [&] { Exec::forEach(n, AdvanceHalfStep{m, s, r, half, true}); });
+        if (settings_.fluidModel == FluidModel::weaklyCompressible && settings_.fluidMaterial >= 0)
+        {
+            // pressure of the final density, so a written state is consistent
+            const Material& water = settings_.fluid();
+            const fluidPasses::StateView sv{grid_.view(), m.x, m.y, m.z, m.vx, m.vy, m.vz, nullptr, m.rho,
+                                            fields_.template get<real>(fieldName::pressure), m.kind};
+            timed("equationOfState", [&] {
+                Exec::forEach(n, fluidPasses::FluidEos{sv, TaitEos(real(water.rho0), real(water.c0))});
+            });
+        }
+    }
+
+    double maxSpeed() override
+    {
+        using namespace engineDetail;
+        const MotionView m = motion();
+        const real v2 = Exec::transformReduce(fields_.count(), SpeedSquared{m.vx, m.vy, m.vz}, real(0), MaxOf{});
+        return std::sqrt(double(v2));
+    }
+
+    void download(ParticleFields& host) override { fields_.download(host); }
+
+    void enableTimings(bool on) override { timing_ = on; timings_.clear(); }
+    const StageTimings& timings() const override { return timings_; }
+
+private:
+    engineDetail::MotionView motion()
+    {
+        const char* pos = fieldName::position;
+        const char* vel = fieldName::velocity;
+        return {fields_.template get<real>(pos, 0), fields_.template get<real>(pos, 1),
+                fields_.template get<real>(pos, 2), fields_.template get<real>(vel, 0),
+                fields_.template get<real>(vel, 1), fields_.template get<real>(vel, 2),
+                fields_.template get<real>(fieldName::density),
+                fields_.template get<std::int8_t>(fieldName::kind),
+                fields_.template get<std::int32_t>(fieldName::tag)};
+    }
+    engineDetail::StartView startView()
+    {
+        const std::size_t n = fields_.count();
+        return {start_.data(), start_.data() + n, start_.data() + 2 * n, velocityStart_.data(),
+                velocityStart_.data() + n, velocityStart_.data() + 2 * n, densityStart_.data()};
+    }
+    engineDetail::RateView rates()
+    {
+        const std::size_t n = fields_.count();
+        return {acceleration_.data(), acceleration_.data() + n, acceleration_.data() + 2 * n, densityRate_.data()};
+    }
+
+    // rates of the current (start or predicted) state
+    void evaluateRates(const engineDetail::MotionView& m, const engineDetail::RateView& r)
+    {
+        const Vec3T<double>& g = settings_.gravity;
+        if (settings_.fluidModel == FluidModel::freeFall || settings_.fluidMaterial < 0)
+        {
+            timed("rates", [&] {
+                Exec::forEach(fields_.count(), engineDetail::GravityRates{m.kind, r, real(g.x), real(g.y), real(g.z)});
+            });
+            return;
+        }
+        switch (settings_.densityDiffusion)
+        {
+            case DensityDiffusion::none: fluidRates<DensityDiffusion::none>(m, r); break;
+            case DensityDiffusion::molteniColagrossi: fluidRates<DensityDiffusion::molteniColagrossi>(m, r); break;
+            case DensityDiffusion::fourtakas: fluidRates<DensityDiffusion::fourtakas>(m, r); break;
+        }
+    }
+
+    template <DensityDiffusion Diffusion>
+    void fluidRates(const engineDetail::MotionView& m, const engineDetail::RateView& r)
+    {
+        if (settings_.viscous) fluidRates<Diffusion, true>(m, r);
+        else fluidRates<Diffusion, false>(m, r);
+    }
+
+    template <DensityDiffusion Diffusion, bool Viscous>
+    void fluidRates(const engineDetail::MotionView& m, const engineDetail::RateView& r)
+    {
+        if (settings_.artificialViscosity) fluidRates<Diffusion, Viscous, true>(m, r);
+        else fluidRates<Diffusion, Viscous, false>(m, r);
+    }
+
+    // Algorithm 1 steps 3-4 for the weakly compressible fluid (fluidRates.H)
+    template <DensityDiffusion Diffusion, bool Viscous, bool ArtificialVisc>
+    void fluidRates(const engineDetail::MotionView& m, const engineDetail::RateView& r)
+    {
+        using namespace fluidPasses;
+        const std::size_t n = fields_.count();
+        const Material& water = settings_.fluid();
+        const TaitEos eos(real(water.rho0), real(water.c0));
+        const WendlandC2 kernel(real(settings_.h()));
+        const Vec3 g(real(settings_.gravity.x), real(settings_.gravity.y), real(settings_.gravity.z));
+        const StateView s{grid_.view(), m.x, m.y, m.z, m.vx, m.vy, m.vz,
+                          fields_.template get<real>(fieldName::mass), m.rho,
+                          fields_.template get<real>(fieldName::pressure), m.kind};
+        const ViscousView visc{viscousStress_.data(), noSlipVelocity_.data(), n};
+        timed("equationOfState", [&] { Exec::forEach(n, FluidEos{s, eos}); });
+        timed("wallExtrapolation", [&] {
+            Exec::forEach(n, WallExtrapolation{s, kernel, GeneralizedWall{eos, g}, Viscous ? visc.noSlip : nullptr, n});
+        });
+        if constexpr (Viscous)
+            timed("velocityGradient", [&] {
+                Exec::forEach(n, VelocityGradient{s, visc, kernel, real(water.mu)});
+            });
+        const ContinuityPair<Diffusion> continuity(eos, kernel.h, real(settings_.delta), g);
+        const FluidMomentumPairT<real, ArtificialVisc, Viscous> momentum{
+            ArtificialViscosity(eos, kernel.h, real(settings_.beta1), real(settings_.beta2))};
+        timed("fluidRates", [&] {
+            Exec::forEach(n, FluidRates<Diffusion, Viscous, ArtificialVisc>{s, visc, kernel, continuity, momentum, g,
+                                                                            r.ax, r.ay, r.az, r.drho});
+        });
+    }
+
+    template <class F> void timed(const char* stage, F&& f)
+    {
+        if (!timing_) { f(); return; }
+        Exec::synchronize();
+        const auto t0 = std::chrono::steady_clock::now();
+        f();
+        Exec::synchronize();
+        timings_.add(stage, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+
+    SolverSettings settings_;
+    DeviceFields<Exec> fields_;
+    NeighbourGrid<Exec> grid_;
+    DeviceArray<real, Exec> start_, velocityStart_, densityStart_, acceleration_, densityRate_;
+    DeviceArray<real, Exec> viscousStress_, noSlipVelocity_;  // only with the viscous term
+    bool timing_ = false;
+    StageTimings timings_;
+};
+}

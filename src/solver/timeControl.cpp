@@ -1,0 +1,60 @@
+#include "timeControl.H"
+#include <cmath>
+
+namespace sph
+{
+TimeControl TimeControl::read(const std::string& caseDir)
+{
+    const Dictionary d = Dictionary::readFile(caseDir + "/system/controlDict");
+    d.checkKeywords({"application", "startFrom", "startTime", "stopAt", "endTime", "deltaT", "writeControl",
+                     "writeInterval", "purgeWrite", "writeFormat", "writePrecision", "timePrecision",
+                     "adjustTimeStep", "maxCo", "maxDeltaT", "functions", "runTimeModifiable"});
+    TimeControl tc;
+    const std::string sf = d.getChoiceOr("startFrom", {"startTime", "firstTime", "latestTime"}, "latestTime");
+    tc.startFrom = sf == "startTime" ? StartFrom::startTime
+                 : sf == "firstTime" ? StartFrom::firstTime : StartFrom::latestTime;
+    tc.startTime = d.getScalarOr("startTime", 0.0, &dimTime);
+    d.getChoiceOr("stopAt", {"endTime"}, "endTime");
+    tc.endTime = d.getScalar("endTime", &dimTime);
+    if (tc.endTime < tc.startTime) d.fail("endTime", "endTime must not be before startTime");
+    tc.deltaT = d.getPositive("deltaT", &dimTime);
+    tc.deltaTWhere = d.entry("deltaT").where;
+    tc.adjustTimeStep = d.getBoolOr("adjustTimeStep", false);
+    tc.maxCo = d.getScalarOr("maxCo", tc.maxCo);
+    if (!(tc.maxCo > 0 && tc.maxCo <= 1)) d.fail("maxCo", "maxCo must be in (0, 1]");
+    tc.maxDeltaT = d.getScalarOr("maxDeltaT", tc.maxDeltaT, &dimTime);
+    const std::string wc = d.getChoiceOr("writeControl", {"timeStep", "runTime", "adjustableRunTime"}, "runTime");
+    tc.writeControl = wc == "timeStep" ? WriteControl::timeStep
+                    : wc == "runTime" ? WriteControl::runTime : WriteControl::adjustableRunTime;
+    tc.writeInterval = d.getPositive("writeInterval");
+    if (tc.writeControl == WriteControl::timeStep && tc.writeInterval != std::floor(tc.writeInterval))
+        d.fail("writeInterval", "writeControl timeStep needs a whole number of steps");
+    tc.purgeWrite = int(d.getIntOr("purgeWrite", 0));
+    if (tc.purgeWrite < 0) d.fail("purgeWrite", "purgeWrite must be >= 0");
+    tc.timePrecision = int(d.getIntOr("timePrecision", 6));
+    if (tc.timePrecision < 1 || tc.timePrecision > 17) d.fail("timePrecision", "timePrecision must be 1..17");
+    d.getChoiceOr("writeFormat", {"binary"}, "binary");
+    return tc;
+}
+
+WriteSchedule::WriteSchedule(const TimeControl& tc, double startTime, long startIndex)
+    : tc_(tc), startIndex_(startIndex)
+{
+    // next multiple of writeInterval after startTime
+    const double k = std::floor(startTime / tc.writeInterval + 1e-9) + 1;
+    nextTime_ = k * tc.writeInterval;
+}
+
+bool WriteSchedule::due(double t, long timeIndex)
+{
+    if (tc_.writeControl == WriteControl::timeStep)
+        return (timeIndex - startIndex_) % long(tc_.writeInterval) == 0;
+    // a small tolerance absorbs round-off in the accumulated time
+    if (t >= nextTime_ - 1e-9 * tc_.writeInterval)
+    {
+        while (nextTime_ <= t + 1e-9 * tc_.writeInterval) nextTime_ += tc_.writeInterval;
+        return true;
+    }
+    return false;
+}
+}

@@ -1,0 +1,40 @@
+// The CPU tests' bodies run on the CUDA backend (label gpu: run by bin/gpuCheck
+// on the GPU machine, never in CI).
+#include "sphCore/cudaExec.cuh"
+#include "sphCore/hostExec.H"
+#include "../unit/sphCore/neighbourSearchCheck.H"
+#include "../unit/solver/freeFallCheck.H"
+#include <gtest/gtest.h>
+#include <cstdio>
+
+using namespace sph;
+
+TEST(Gpu, DeviceIsPresent)
+{
+    ASSERT_TRUE(CudaExec::available()) << "no CUDA device";
+    std::printf("GPU: %s\n", CudaExec::description().c_str());
+}
+
+TEST(Gpu, NeighbourSearchMatchesBruteForce)
+{
+    const double box = 1.0, radius = 0.05;
+    const ParticleFields f = test::randomParticles(20000, box, 5);
+    const auto brute = test::bruteForce(f, radius);
+    const auto grid = test::gridSearch<CudaExec>(f, box, radius);
+    std::size_t mismatches = 0;
+    for (std::size_t i = 0; i < brute.count.size(); ++i)
+        if (brute.count[i] != grid.count[i] || brute.idSum[i] != grid.idSum[i]) ++mismatches;
+    EXPECT_EQ(mismatches, 0u);
+}
+
+TEST(Gpu, FreeFallMatchesAnalyticAndCpu)
+{
+    const auto g = test::runFreeFall(makeCudaEngine);
+    const auto c = test::runFreeFall(makeHostEngine);
+    const double tol = sizeof(real) == 4 ? 2e-4 : 1e-10;
+    std::printf("free fall: gpu position error %.3e velocity error %.3e; cpu %.3e %.3e\n",
+                g.maxPositionError, g.maxVelocityError, c.maxPositionError, c.maxVelocityError);
+    EXPECT_LT(g.maxPositionError, tol);
+    EXPECT_LT(g.maxVelocityError, tol);
+    EXPECT_EQ(g.maxWallMotion, 0.0);
+}

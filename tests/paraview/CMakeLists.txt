@@ -1,0 +1,15 @@
+# ParaView check of the case XDMF index: renderState.py run by pvbatch under
+# xvfb-run. Without pvbatch/xvfb-run the test is still built and fails,
+# saying what is missing (CI installs paraview, python3-paraview and xvfb).
+find_program(SPH_PVBATCH pvbatch)
+find_program(SPH_XVFB_RUN xvfb-run)
+sph_add_gtest(paraviewRenderTests
+  SOURCES renderStateTest.cpp
+  LIBS sphCaseIO
+  LABELS unit
+  TIMEOUT 120)
+target_include_directories(paraviewRenderTests PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/caseIO)
+target_compile_definitions(paraviewRenderTests PRIVATE
+  SPH_PVBATCH="${SPH_PVBATCH}"
+  SPH_XVFB_RUN="${SPH_XVFB_RUN}"
+  SPH_RENDER_STATE_PY="${CMAKE_CURRENT_SOURCE_DIR}/renderState.py")

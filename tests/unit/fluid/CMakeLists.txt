@@ -1,0 +1,11 @@
+sph_add_gtest(fluidUnitTests
+  SOURCES
+    wendlandKernelTest.cpp
+    taitEosTest.cpp
+    continuityTest.cpp
+    momentumTest.cpp
+    generalizedWallTest.cpp
+    timeStepLimitsTest.cpp
+    predictorCorrectorTest.cpp
+  LIBS sphCore
+  LABELS unit)

@@ -1,0 +1,111 @@
+// Continuity equation with delta-SPH, paper eq. (5).
+#include "fluid/continuity.H"
+#include "sphCore/wendlandKernel.H"
+#include "fluidTestUtils.H"
+#include <gtest/gtest.h>
+
+using namespace sph;
+using sph::test::relErr;
+using sph::test::roundOff;
+
+namespace
+{
+const real rho0 = 1000, c0 = 20, h = real(0.013), delta = real(0.1);
+const Vec3 gravity(0, 0, real(-9.81));
+const TaitEos eos(rho0, c0);
+
+template <DensityDiffusion D>
+ContinuityPair<D> continuity()
+{
+    return ContinuityPair<D>(eos, h, delta, gravity);
+}
+}
+
+// two particles: i at (r,0,0) moving towards j at the origin
+TEST(Continuity, VelocityDivergenceHandCalculation)
+{
+    const double r = 0.011, m = 0.002, vx = -1.5;
+    const WendlandC2 W(h);
+    const Vec3 xij(real(r), 0, 0), vij(real(vx), 0, 0);
+    const real drho = continuity<DensityDiffusion::none>()(xij, vij, 1000, 1000, real(m), W.gradient(xij));
+    // m_j v_ij . gradW_ij = m vx dW/dr (x_ij/r = e_x)
+    const double expected = m * vx * sph::test::wendlandDWdr(r, 0.013);
+    EXPECT_GT(expected, 0);  // approaching particles compress
+    EXPECT_LT(relErr(drho, expected), 10 * roundOff);
+}
+
+TEST(Continuity, NoneHasNoDiffusion)
+{
+    const WendlandC2 W(h);
+    const Vec3 xij(real(0.004), real(0.007), real(-0.002)), vij(real(0.3), real(-0.2), real(0.5));
+    const auto c = continuity<DensityDiffusion::none>();
+    EXPECT_EQ(c.densityDiffusion(xij, 1000, 1010, real(0.002), W.gradient(xij)), real(0));
+    EXPECT_EQ(c(xij, vij, 1000, 1010, real(0.002), W.gradient(xij)),
+              real(0.002) * dot(vij, W.gradient(xij)));
+}
+
+// delta h c0 2 (m_j/rho_j)(rho_j - rho_i) (x_ji . gradW_ij)/(r^2 + 0.01 h^2): diffusive
+TEST(Continuity, DensityDiffusionHandCalculationAndSign)
+{
+    const double r = 0.009, m = 0.0021, rhoi = 1012, rhoj = 1001;
+    const WendlandC2 W(h);
+    const Vec3 xij(0, real(r), 0);
+    const auto c = continuity<DensityDiffusion::molteniColagrossi>();
+    const real d = c.densityDiffusion(xij, real(rhoi), real(rhoj), real(m), W.gradient(xij));
+    const double hh = 0.013;
+    const double xjiDotGrad = -r * sph::test::wendlandDWdr(r, hh);  // x_ji = -r e_y, gradW = dW/dr e_y
+    const double expected = 0.1 * hh * 20 * 2 * (m / rhoj) * (rhoj - rhoi) * xjiDotGrad / (r * r + 0.01 * hh * hh);
+    EXPECT_LT(expected, 0);  // the denser particle loses density
+    EXPECT_LT(relErr(d, expected), 1e-4);
+    // full pair = divergence + diffusion
+    const Vec3 vij(real(0.2), real(0.1), 0);
+    EXPECT_NEAR(c(xij, vij, real(rhoi), real(rhoj), real(m), W.gradient(xij)),
+                real(m) * dot(vij, W.gradient(xij)) + d, 1e-5 * std::abs(expected));
+}
+
+// rho^H_ij = rho0 [ (1 + rho0 g . x_ij / p0)^(1/gamma) - 1 ]: i above j gives rho^H < 0
+TEST(Continuity, HydrostaticDensityDifferenceHandValue)
+{
+    const auto c = continuity<DensityDiffusion::fourtakas>();
+    const double dz = 0.01;  // i above j
+    const double p0 = 20.0 * 20.0 * 1000.0 / 7.0;
+    const double expected = 1000 * (std::pow(1 - 1000 * 9.81 * dz / p0, 1.0 / 7.0) - 1);
+    EXPECT_LT(expected, 0);
+    EXPECT_LT(relErr(c.hydrostaticDensityDifference(Vec3(0, 0, real(dz))), expected), 1e-4);
+}
+
+// Particle i in the top layer of a hydrostatic column (free surface z = 0, fluid
+// z < 0, p = rho0 |g| depth, rho from the inverse EOS): its neighbourhood is
+// truncated, so plain delta-SPH diffuses density towards i; with the hydrostatic
+// correction every pair term vanishes.
+TEST(Continuity, DiffusionVanishesInHydrostaticStateOnlyWithCorrection)
+{
+    const real dp = real(0.01), hk = real(1.3) * dp;
+    const WendlandC2 W(hk);
+    const TaitEos e(rho0, c0);
+    const ContinuityPair<DensityDiffusion::molteniColagrossi> plain(e, hk, delta, gravity);
+    const ContinuityPair<DensityDiffusion::fourtakas> corrected(e, hk, delta, gravity);
+    auto densityAt = [&](real z) { return e.density(rho0 * real(9.81) * (-z)); };
+
+    const Vec3 xi(0, 0, real(-0.5) * dp);
+    const real rhoi = densityAt(xi.z);
+    double sumPlain = 0, sumCorrected = 0, sumAbsPlain = 0;
+    int neighbours = 0;
+    for (const Vec3& offset : sph::test::cubicLattice<real>(dp, 3))
+    {
+        const Vec3 xj = xi + offset;
+        const Vec3 xij = xi - xj;
+        if (xj.z > 0 || norm(xij) >= W.supportRadius() || norm(xij) == 0) continue;
+        ++neighbours;
+        const real rhoj = densityAt(xj.z);
+        const real mj = rho0 * dp * dp * dp;
+        const double termPlain = plain.densityDiffusion(xij, rhoi, rhoj, mj, W.gradient(xij));
+        sumPlain += termPlain;
+        sumAbsPlain += std::abs(termPlain);
+        sumCorrected += corrected.densityDiffusion(xij, rhoi, rhoj, mj, W.gradient(xij));
+    }
+    ASSERT_GT(neighbours, 20);
+    EXPECT_GT(sumPlain, 0);  // denser neighbours below feed density into i
+    EXPECT_LT(std::abs(sumCorrected), 0.01 * sumPlain);
+    EXPECT_LT(std::abs(sumCorrected), 0.01 * sumAbsPlain);
+}

@@ -1,0 +1,127 @@
+// Pseudo-spring network builder: partner sets on a lattice, symmetry, groups,
+// agreement with a brute-force search on random points, and reordering.
+#include "fracture/pseudoSpringNetwork.H"
+#include "solidTestLattice.H"
+#include <gtest/gtest.h>
+#include <algorithm>
+#include <random>
+#include <set>
+
+using namespace sph;
+
+namespace
+{
+const double dp = 2e-4;
+
+PseudoSpringNetwork build(const test::Lattice& L, const std::int32_t* group = nullptr,
+                          double radius = defaultSpringRadiusFactor * dp)
+{
+    return buildPseudoSpringNetwork(L.size(), L.x.data(), L.y.data(), L.z.data(), group, radius);
+}
+
+int springsOf(const PseudoSpringNetwork& n, std::size_t i) { return n.offsets[i + 1] - n.offsets[i]; }
+
+std::set<std::pair<int, int>> pairsOf(const PseudoSpringNetwork& n)
+{
+    std::set<std::pair<int, int>> s;
+    for (std::size_t i = 0; i < n.particleCount(); ++i)
+        for (std::int32_t k = n.offsets[i]; k < n.offsets[i + 1]; ++k) s.emplace(int(i), n.partner[k]);
+    return s;
+}
+}
+
+TEST(PseudoSpringNetwork, LatticeParticlesGetThe3x3x3Block)
+{
+    // block at 0.1 m from the origin, as in the FP32 precision case
+    const test::Lattice L = test::makeLattice(5, 5, 5, dp, 0, Vec3T<double>(0.1, 0.1, 0.1));
+    const PseudoSpringNetwork n = build(L);
+    auto id = [](int i, int j, int k) { return std::size_t((i * 5 + j) * 5 + k); };
+    EXPECT_EQ(springsOf(n, id(2, 2, 2)), 26);  // interior
+    EXPECT_EQ(springsOf(n, id(2, 2, 0)), 17);  // face
+    EXPECT_EQ(springsOf(n, id(2, 0, 0)), 11);  // edge
+    EXPECT_EQ(springsOf(n, id(0, 0, 0)), 7);   // corner
+    // ordered pairs: sum over offsets d in {-1,0,1}^3 of prod_k (5 - |d_k|), minus d = 0
+    EXPECT_EQ(n.springCount(), std::size_t(13 * 13 * 13 - 125));
+    EXPECT_EQ(n.state, std::vector<std::uint8_t>(n.springCount(), 1));
+
+    // symmetric, same rest length both ways, sorted partners, lengths of the three shells
+    for (std::size_t i = 0; i < L.size(); ++i)
+        for (std::int32_t k = n.offsets[i]; k < n.offsets[i + 1]; ++k)
+        {
+            if (k > n.offsets[i]) { EXPECT_LT(n.partner[k - 1], n.partner[k]); }
+            const std::size_t j = std::size_t(n.partner[k]);
+            const auto b = n.partner.begin();
+            const auto it = std::find(b + n.offsets[j], b + n.offsets[j + 1], std::int32_t(i));
+            ASSERT_NE(it, b + n.offsets[j + 1]);
+            EXPECT_EQ(n.restLength[std::size_t(it - b)], n.restLength[k]);
+            const double r = n.restLength[k] / dp;
+            EXPECT_TRUE(std::fabs(r - 1) < 1e-3 || std::fabs(r - std::sqrt(2.0)) < 1e-3 ||
+                        std::fabs(r - std::sqrt(3.0)) < 1e-3) << r;
+        }
+}
+
+TEST(PseudoSpringNetwork, SpringsOnlyWithinOneGroup)
+{
+    const test::Lattice L = test::makeLattice(4, 3, 3, dp);
+    std::vector<std::int32_t> group(L.size());
+    for (std::size_t i = 0; i < L.size(); ++i) group[i] = L.x[i] < 1.5 * dp ? 0 : 1;  // two bodies side by side
+    group[0] = -1;                                                                    // a fluid particle
+    const PseudoSpringNetwork n = build(L, group.data());
+    EXPECT_EQ(springsOf(n, 0), 0);
+    for (std::size_t i = 0; i < L.size(); ++i)
+        for (std::int32_t k = n.offsets[i]; k < n.offsets[i + 1]; ++k) EXPECT_EQ(group[n.partner[k]], group[i]);
+    EXPECT_GT(n.springCount(), 0u);
+}
+
+TEST(PseudoSpringNetwork, CellGridFindsTheSamePairsAsBruteForce)
+{
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(0, 12 * dp);
+    test::Lattice L;
+    for (int i = 0; i < 1500; ++i)
+    {
+        L.x.push_back(real(u(rng) - 0.3));  // negative coordinates too
+        L.y.push_back(real(u(rng)));
+        L.z.push_back(real(u(rng) * 0.5));
+    }
+    const double radius = 1.8 * dp;
+    std::set<std::pair<int, int>> brute;
+    for (std::size_t i = 0; i < L.size(); ++i)
+        for (std::size_t j = 0; j < L.size(); ++j)
+        {
+            const real ex = L.x[i] - L.x[j], ey = L.y[i] - L.y[j], ez = L.z[i] - L.z[j];
+            if (i != j && ex * ex + ey * ey + ez * ez <= real(radius * radius)) brute.emplace(int(i), int(j));
+        }
+    ASSERT_GT(brute.size(), 1000u);
+    EXPECT_EQ(pairsOf(build(L, nullptr, radius)), brute);
+}
+
+TEST(PseudoSpringNetwork, ReorderKeepsSpringsRestLengthsAndStates)
+{
+    const test::Lattice L = test::makeLattice(4, 4, 3, dp, 0.1);
+    PseudoSpringNetwork n = build(L);
+    for (std::size_t s = 0; s < n.springCount(); s += 3) n.state[s] = 0;
+    std::vector<std::uint32_t> order(L.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = std::uint32_t((k * 17 + 5) % order.size());
+    const PseudoSpringNetwork r = reorderedPseudoSpringNetwork(n, order);
+    ASSERT_EQ(r.springCount(), n.springCount());
+    for (std::size_t k = 0; k < order.size(); ++k)
+        for (std::int32_t s = r.offsets[k]; s < r.offsets[k + 1]; ++s)
+        {
+            const std::size_t i = order[k], j = order[std::size_t(r.partner[s])];
+            const auto b = n.partner.begin();
+            const auto it = std::find(b + n.offsets[i], b + n.offsets[i + 1], std::int32_t(j));
+            ASSERT_NE(it, b + n.offsets[i + 1]);
+            EXPECT_EQ(r.restLength[s], n.restLength[std::size_t(it - b)]);
+            EXPECT_EQ(r.state[s], n.state[std::size_t(it - b)]);
+        }
+    std::vector<std::uint32_t> bad(order);
+    bad[0] = bad[1];
+    EXPECT_THROW(reorderedPseudoSpringNetwork(n, bad), FatalError);
+}
+
+TEST(PseudoSpringNetwork, RejectsNonPositiveRadius)
+{
+    const test::Lattice L = test::makeLattice(2, 2, 2, dp);
+    EXPECT_THROW(build(L, nullptr, 0.0), FatalError);
+}

@@ -1,0 +1,117 @@
+// Neighbour search against brute force, written once for any backend:
+// included by the CPU test (HostExec) and the GPU test (CudaExec).
+#pragma once
+#include "sphCore/deviceFields.H"
+#include "sphCore/neighbourGrid.H"
+#include <cstdint>
+#include <random>
+#include <vector>
+
+namespace sph::test
+{
+struct NeighbourResult
+{
+    std::vector<std::int64_t> count;   // neighbours of each particle, indexed by id
+    std::vector<std::int64_t> idSum;   // sum of neighbour ids
+    std::vector<double> weightSum;     // sum of (radius^2 - r^2) over neighbours
+};
+
+struct CountNeighbours
+{
+    GridView g;
+    const real *x, *y, *z;
+    const std::int64_t* id;
+    real radius;
+    std::int64_t *count, *idSum;
+    real* weight;
+    struct Visit
+    {
+        const std::int64_t* id;
+        real radius2;
+        std::int64_t c, s;
+        real w;
+        SPH_HD void operator()(std::size_t j, real, real, real, real r2)
+        {
+            ++c;
+            s += id[j];
+            w += radius2 - r2;
+        }
+    };
+    SPH_HD void operator()(std::size_t i) const
+    {
+        Visit v{id, radius * radius, 0, 0, 0};
+        forEachNeighbour(g, x, y, z, i, radius, v);
+        count[i] = v.c;
+        idSum[i] = v.s;
+        weight[i] = v.w;
+    }
+};
+
+inline ParticleFields randomParticles(std::size_t n, double box, unsigned seed)
+{
+    ParticleFields f(n);
+    real* p = f.add<real>(fieldName::position, 3);
+    std::int64_t* id = f.add<std::int64_t>(fieldName::id);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0, box);
+    for (std::size_t i = 0; i < 3 * n; ++i) p[i] = real(u(rng));
+    for (std::size_t i = 0; i < n; ++i) id[i] = std::int64_t(i);
+    return f;
+}
+
+inline NeighbourResult bruteForce(const ParticleFields& f, double radius)
+{
+    const std::size_t n = f.count();
+    const real* p = f.get<real>(fieldName::position);
+    NeighbourResult r{std::vector<std::int64_t>(n, 0), std::vector<std::int64_t>(n, 0), std::vector<double>(n, 0)};
+    const real r2max = real(radius * radius);
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = 0; j < n; ++j)
+        {
+            if (i == j) continue;
+            // same float arithmetic as the grid walk, so boundary pairs agree
+            const real dx = p[i] - p[j], dy = p[n + i] - p[n + j], dz = p[2 * n + i] - p[2 * n + j];
+            const real r2 = dx * dx + dy * dy + dz * dz;
+            if (r2 < r2max)
+            {
+                ++r.count[i];
+                r.idSum[i] += std::int64_t(j);
+                r.weightSum[i] += double(r2max - r2);
+            }
+        }
+    return r;
+}
+
+template <class Exec>
+NeighbourResult gridSearch(const ParticleFields& host, double box, double radius)
+{
+    DeviceFields<Exec> fields;
+    fields.upload(host);
+    const std::size_t n = host.count();
+    NeighbourGrid<Exec> grid(Vec3(0, 0, 0), Vec3(real(box), real(box), real(box)), real(radius));
+    const CellIndex* order = grid.build(fields.template get<real>(fieldName::position, 0),
+                                        fields.template get<real>(fieldName::position, 1),
+                                        fields.template get<real>(fieldName::position, 2), n);
+    fields.reorder(order);
+    DeviceArray<std::int64_t, Exec> count(n), idSum(n);
+    DeviceArray<real, Exec> weight(n);
+    Exec::forEach(n, CountNeighbours{grid.view(), fields.template get<real>(fieldName::position, 0),
+                                     fields.template get<real>(fieldName::position, 1),
+                                     fields.template get<real>(fieldName::position, 2),
+                                     fields.template get<std::int64_t>(fieldName::id), real(radius),
+                                     count.data(), idSum.data(), weight.data()});
+    ParticleFields sorted;
+    fields.download(sorted);
+    const std::int64_t* id = sorted.get<std::int64_t>(fieldName::id);
+    const auto c = count.download(), s = idSum.download();
+    const auto w = weight.download();
+    NeighbourResult r{std::vector<std::int64_t>(n), std::vector<std::int64_t>(n), std::vector<double>(n)};
+    for (std::size_t k = 0; k < n; ++k)
+    {
+        r.count[id[k]] = c[k];
+        r.idSum[id[k]] = s[k];
+        r.weightSum[id[k]] = double(w[k]);
+    }
+    return r;
+}
+}

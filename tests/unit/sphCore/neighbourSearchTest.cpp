@@ -1,0 +1,68 @@
+#include "neighbourSearchCheck.H"
+#include "sphCore/hostExec.H"
+#include <gtest/gtest.h>
+
+using namespace sph;
+
+namespace
+{
+void expectSame(const test::NeighbourResult& a, const test::NeighbourResult& b)
+{
+    ASSERT_EQ(a.count.size(), b.count.size());
+    std::size_t mismatches = 0;
+    for (std::size_t i = 0; i < a.count.size(); ++i)
+        if (a.count[i] != b.count[i] || a.idSum[i] != b.idSum[i]) ++mismatches;
+    EXPECT_EQ(mismatches, 0u);
+}
+}
+
+TEST(NeighbourSearch, MatchesBruteForceOnRandomParticles)
+{
+    const double box = 1.0, radius = 0.07;
+    const ParticleFields f = test::randomParticles(4000, box, 7);
+    const auto brute = test::bruteForce(f, radius);
+    const auto grid = test::gridSearch<HostExec>(f, box, radius);
+    expectSame(brute, grid);
+    // the search actually finds neighbours (about 4000 * 4/3 pi r^3 each)
+    double mean = 0;
+    for (auto c : brute.count) mean += double(c) / brute.count.size();
+    EXPECT_GT(mean, 4.0);
+}
+
+TEST(NeighbourSearch, CellsLargerThanRadiusAndClampedOutliers)
+{
+    // radius not dividing the box; particles outside the box are clamped into
+    // the edge cells and must still find all their neighbours
+    const double box = 0.5, radius = 0.09;
+    ParticleFields f = test::randomParticles(1500, box, 11);
+    real* p = f.get<real>(fieldName::position);
+    p[0] = real(-0.03);       // x of particle 0 outside on the low side
+    p[1500 + 1] = real(0.53); // y of particle 1 outside on the high side
+    expectSame(test::bruteForce(f, radius), test::gridSearch<HostExec>(f, box, radius));
+}
+
+TEST(NeighbourSearch, ReorderKeepsEveryField)
+{
+    ParticleFields f = test::randomParticles(500, 1.0, 3);
+    std::int32_t* tag = f.add<std::int32_t>("tag");
+    std::int8_t* kind = f.add<std::int8_t>("kind");
+    for (int i = 0; i < 500; ++i) { tag[i] = 3 * i; kind[i] = std::int8_t(i % 3); }
+    DeviceFields<HostExec> d;
+    d.upload(f);
+    NeighbourGrid<HostExec> grid(Vec3(0, 0, 0), Vec3(1, 1, 1), real(0.1));
+    d.reorder(grid.build(d.get<real>("position", 0), d.get<real>("position", 1), d.get<real>("position", 2), 500));
+    ParticleFields back;
+    d.download(back);
+    const std::int64_t* id = back.get<std::int64_t>("id");
+    const real* p = back.get<real>("position");
+    const real* p0 = f.get<real>("position");
+    for (int k = 0; k < 500; ++k)
+    {
+        const auto i = id[k];
+        EXPECT_EQ(back.get<std::int32_t>("tag")[k], 3 * i);
+        EXPECT_EQ(back.get<std::int8_t>("kind")[k], std::int8_t(i % 3));
+        EXPECT_EQ(p[k], p0[i]);
+        EXPECT_EQ(p[500 + k], p0[500 + i]);
+        EXPECT_EQ(p[1000 + k], p0[1000 + i]);
+    }
+}
