@@ -28,10 +28,4 @@ std::vector<std::pair<double, std::string>> listTimes(const std::string& caseDir
 // The last entry of listTimes; FatalError naming caseDir if there is none.
 std::pair<double, std::string> latestTime(const std::string& caseDir);
 
-// controlDict purgeWrite: keep the `keep` latest time folders and delete the
-// older ones. The folder named startTimeName (the time the run started from)
-// is never deleted and does not count. keep <= 0 deletes nothing (purgeWrite 0).
-// Returns the names of the deleted folders, oldest first.
-std::vector<std::string> purgeOldTimes(const std::string& caseDir, int keep,
-                                       const std::string& startTimeName = "");
 }

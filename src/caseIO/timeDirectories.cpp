@@ -66,24 +66,4 @@ std::pair<double, std::string> latestTime(const std::string& caseDir)
     return times.back();
 }
 
-std::vector<std::string> purgeOldTimes(const std::string& caseDir, int keep,
-                                       const std::string& startTimeName)
-{
-    std::vector<std::string> candidates;
-    for (const auto& t : listTimes(caseDir))
-        if (t.second != startTimeName) candidates.push_back(t.second);
-    std::vector<std::string> removed;
-    if (keep <= 0 || candidates.size() <= std::size_t(keep)) return removed;
-    candidates.resize(candidates.size() - std::size_t(keep));
-    for (const auto& name : candidates)
-    {
-        std::error_code ec;
-        fs::remove_all(fs::path(caseDir) / name, ec);
-        if (ec)
-            throw FatalError("Cannot purge time", "removing time folder '" + name + "' failed: " +
-                                                      ec.message(), SourceLocation{caseDir});
-        removed.push_back(name);
-    }
-    return removed;
-}
 }

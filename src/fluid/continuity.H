@@ -12,13 +12,24 @@
 // psi_ij = 2 (rho_j - rho_i) x_ji / |x_ji|^2, i.e. x_ji = x_j - x_i, used here.
 //
 // Hydrostatic correction (Fourtakas et al. 2019), kept with the paper's "+" sign:
+// rho^H_ij is the density difference rho_i - rho_j that the Tait EOS (eq. (4))
+// gives for the hydrostatic pressure difference p_i - p_j = rho g . x_ij. Then in
+// a hydrostatic state rho_j - rho_i + rho^H_ij vanishes pair by pair, and the term
+// no longer drives particles near the free surface or the walls (where the fluid
+// neighbourhood is truncated) away from hydrostatic equilibrium.
+// The paper (after Fourtakas) takes this difference about p = 0:
 //   rho^H_ij = rho0 [ (1 + rho0 g . x_ij / p0)^(1/gamma) - 1 ]
-// It is the density difference rho_i - rho_j that the Tait EOS (eq. (4)) gives for
-// the hydrostatic pressure difference p_i - p_j = rho0 g . x_ij, taken about p = 0.
-// So in a hydrostatic state rho_j - rho_i + rho^H_ij vanishes pair by pair (up to a
-// relative error (1 - 1/gamma) p_i/p0 from linearising about p = 0 instead of p_i),
-// and the term no longer drives particles near the free surface, where the
-// neighbourhood is truncated, away from hydrostatic equilibrium.
+// which is exact only at the free surface: at pressure p_j it is too large by the
+// relative amount (1 - 1/gamma) p_j / p0 (3 % at the bottom of the 0.1 m tank of
+// tutorials/hydrostaticTank with c0 = 15 m/s). The diffusion then drives the
+// column to the density of that linearised law, and the bottom pressure ends
+// about 1 % above rho0 g H (README of the tutorial). Here the same inverse EOS is
+// taken about the neighbour's state (rho_j, p_j), which is exact for eq. (4):
+//   rho^H_ij = rho_j [ (1 + rho_j g . x_ij / (p0 + p_j))^(1/gamma) - 1 ]
+// since rho0 (1 + (p_j + dp)/p0)^(1/gamma) = rho_j (1 + dp/(p0 + p_j))^(1/gamma).
+// It reduces to the paper's form at p_j = 0, rho_j = rho0. It is evaluated as
+// rho_j expm1(log1p(x)/gamma), the same function without the cancellation of
+// "pow(1 + x, 1/gamma) - 1" for the small x (|x| < 1e-2) of neighbours.
 // (Check of the sign: with g = (0,0,-|g|) and i above j, g . x_ij < 0 so
 // rho^H_ij < 0, as hydrostatic rho_i - rho_j.)
 //
@@ -51,14 +62,15 @@ struct ContinuityPairT
         : eos(e), h(smoothingLength), delta(deltaCoefficient), gravity(g)
     {}
 
-    // rho^H_ij: hydrostatic rho_i - rho_j for the pair separation x_ij
-    SPH_HD T hydrostaticDensityDifference(const Vec3T<T>& xij) const
+    // rho^H_ij: hydrostatic rho_i - rho_j for the pair separation x_ij, neighbour state (rho_j, p_j)
+    SPH_HD T hydrostaticDensityDifference(const Vec3T<T>& xij, T rhoj, T pj) const
     {
-        return eos.rho0 * (std::pow(T(1) + eos.rho0 * dot(gravity, xij) / eos.p0, T(1) / eos.gamma) - T(1));
+        const T x = rhoj * dot(gravity, xij) / (eos.p0 + pj);
+        return rhoj * std::expm1(std::log1p(x) / eos.gamma);
     }
 
     // eq. (5), delta-SPH term alone (zero for DensityDiffusion::none)
-    SPH_HD T densityDiffusion(const Vec3T<T>& xij, T rhoi, T rhoj, T mj, const Vec3T<T>& gradWij) const
+    SPH_HD T densityDiffusion(const Vec3T<T>& xij, T rhoi, T rhoj, T pj, T mj, const Vec3T<T>& gradWij) const
     {
         if constexpr (Diffusion == DensityDiffusion::none)
         {
@@ -67,7 +79,7 @@ struct ContinuityPairT
         else
         {
             T drho = rhoj - rhoi;
-            if constexpr (Diffusion == DensityDiffusion::fourtakas) drho += hydrostaticDensityDifference(xij);
+            if constexpr (Diffusion == DensityDiffusion::fourtakas) drho += hydrostaticDensityDifference(xij, rhoj, pj);
             const T xjiDotGradW = -dot(xij, gradWij);
             return delta * h * eos.c0 * T(2) * (mj / rhoj) * drho * xjiDotGradW /
                    (norm2(xij) + T(0.01) * h * h);
@@ -75,10 +87,10 @@ struct ContinuityPairT
     }
 
     // eq. (5), full pair contribution to d(rho_i)/dt
-    SPH_HD T operator()(const Vec3T<T>& xij, const Vec3T<T>& vij, T rhoi, T rhoj, T mj,
+    SPH_HD T operator()(const Vec3T<T>& xij, const Vec3T<T>& vij, T rhoi, T rhoj, T pj, T mj,
                         const Vec3T<T>& gradWij) const
     {
-        return mj * dot(vij, gradWij) + densityDiffusion(xij, rhoi, rhoj, mj, gradWij);
+        return mj * dot(vij, gradWij) + densityDiffusion(xij, rhoi, rhoj, pj, mj, gradWij);
     }
 };
 

@@ -3,10 +3,17 @@
 // and write per-particle results. Switched-off terms are template parameters,
 // so a scheme without them compiles to loops that do not contain them.
 //
+// Once per step, after the sort by cell (SelectParticles, Compact):
+//   the list of fluid particles and the list of wall particles that have a fluid
+//   particle in one of the 27 cells around them (a superset of the walls that any
+//   fluid particle sees: cells are >= 2h). Walls beyond get p = 0, rho = rho0,
+//   v_w = v (ResetFarWalls), the values of a wall without fluid neighbours, and
+//   no pass visits them. The passes run over these lists (OverList), so the
+//   threads share equal work and the far walls cost nothing.
 // One evaluation of the rates (Algorithm 1, steps 3-4) is:
 //   FluidEos            p_i from rho_i for fluid particles, eq. (4)
-//   WallExtrapolation   p_w, rho_w, no-slip v_w of wall particles, eqs. (9)-(10)
-//   VelocityGradient    tau_i = mu (l + l^T) of fluid and wall particles, eq. (3)  [viscosity on]
+//   WallExtrapolation   p_w, rho_w, no-slip v_w of the near walls, eqs. (9)-(10)
+//   VelocityGradient    tau_i = mu (l + l^T) of fluid and near walls, eq. (3)  [viscosity on]
 //   FluidRates          dv_i/dt (eq. (6)) and drho_i/dt (eq. (5)) of fluid particles
 #pragma once
 #include "boundary/generalizedWall.H"
@@ -33,11 +40,12 @@ struct StateView
     SPH_HD Vec3 velocity(std::size_t i) const { return Vec3(vx[i], vy[i], vz[i]); }
 };
 
-// Symmetric viscous stress, 6 components per particle (xx yy zz xy xz yz),
-// component-major; and the no-slip wall velocity, 3 components.
+// Symmetric viscous stress divided by rho^2 (the form eq. (6) uses), 6
+// components per particle (xx yy zz xy xz yz), component-major; and the no-slip
+// wall velocity, 3 components.
 struct ViscousView
 {
-    real* tau;        // 6 n
+    real* tau;        // 6 n: tau_i / rho_i^2
     real* noSlip;     // 3 n (wall particles only are meaningful)
     std::size_t n;
     SPH_HD void storeTau(std::size_t i, const SymMat3& t) const
@@ -50,6 +58,97 @@ struct ViscousView
         return SymMat3(tau[i], tau[n + i], tau[2 * n + i], tau[3 * n + i], tau[5 * n + i], tau[4 * n + i]);
     }
     SPH_HD Vec3 wallVelocity(std::size_t i) const { return Vec3(noSlip[i], noSlip[n + i], noSlip[2 * n + i]); }
+};
+
+// f(list[k]) for k in [0, count): a pass over the particles of one list
+template <class Pass>
+struct OverList
+{
+    const CellIndex* list;
+    Pass pass;
+    SPH_HD void operator()(std::size_t k) const { pass(std::size_t(list[k])); }
+};
+
+// hasFluid[c] = 1 if cell c holds a fluid particle (particles sorted by cell)
+struct MarkFluidCells
+{
+    GridView grid;
+    const std::int8_t* kind;
+    std::uint8_t* hasFluid;
+    SPH_HD void operator()(std::size_t c) const
+    {
+        std::uint8_t found = 0;
+        const CellIndex s = grid.cellStart[c];
+        if (s != emptyCell)
+            for (CellIndex j = s; j < grid.cellEnd[c] && !found; ++j)
+                found = kind[j] == std::int8_t(ParticleKind::fluid);
+        hasFluid[c] = found;
+    }
+};
+
+// isFluid[i], and nearWall[i] = 1 for a wall particle with fluid in one of its 27 cells
+struct SelectParticles
+{
+    GridView grid;
+    const real *x, *y, *z;
+    const std::int8_t* kind;
+    const std::uint8_t* cellHasFluid;
+    CellIndex *isFluid, *nearWall;
+    SPH_HD bool fluidAround(std::size_t i) const
+    {
+        const int cx = grid.clampCoord(x[i], grid.originX, grid.nx);
+        const int cy = grid.clampCoord(y[i], grid.originY, grid.ny);
+        const int cz = grid.clampCoord(z[i], grid.originZ, grid.nz);
+        for (int kz = cz > 0 ? cz - 1 : 0; kz <= cz + 1 && kz < grid.nz; ++kz)
+            for (int ky = cy > 0 ? cy - 1 : 0; ky <= cy + 1 && ky < grid.ny; ++ky)
+                for (int kx = cx > 0 ? cx - 1 : 0; kx <= cx + 1 && kx < grid.nx; ++kx)
+                    if (cellHasFluid[(kz * grid.ny + ky) * grid.nx + kx]) return true;
+        return false;
+    }
+    SPH_HD void operator()(std::size_t i) const
+    {
+        isFluid[i] = kind[i] == std::int8_t(ParticleKind::fluid);
+        nearWall[i] = kind[i] == std::int8_t(ParticleKind::wall) && fluidAround(i);
+    }
+};
+
+// list[offset[i]] = i where flag[i] (offset: exclusive scan of flag)
+struct Compact
+{
+    const CellIndex *flag, *offset;
+    CellIndex* list;
+    SPH_HD void operator()(std::size_t i) const
+    {
+        if (flag[i]) list[offset[i]] = CellIndex(i);
+    }
+};
+
+// Once per step, for the particles that no pass visits: zero rates for every
+// non-fluid particle (walls do not move; solids have no fluid model), and for a
+// wall particle with no fluid around it the state GeneralizedWall gives without
+// fluid neighbours (p = 0, rho = rho0, v_w = v).
+struct ResetNonFluid
+{
+    StateView s;
+    const CellIndex* nearWall;
+    real rho0;
+    real* noSlip;  // 3 n, or nullptr
+    std::size_t n;
+    real *ax, *ay, *az, *drho;
+    SPH_HD void operator()(std::size_t i) const
+    {
+        if (s.isFluid(i)) return;
+        ax[i] = ay[i] = az[i] = drho[i] = 0;
+        if (!s.isWall(i) || nearWall[i]) return;
+        s.p[i] = 0;
+        s.rho[i] = rho0;
+        if (noSlip)
+        {
+            noSlip[i] = s.vx[i];
+            noSlip[n + i] = s.vy[i];
+            noSlip[2 * n + i] = s.vz[i];
+        }
+    }
 };
 
 struct FluidEos
@@ -99,8 +198,8 @@ struct WallExtrapolation
     }
 };
 
-// Velocity gradient and viscous stress, eq. (3); wall particles take part
-// with their no-slip velocity.
+// Velocity gradient and viscous stress, eq. (3), stored as tau/rho^2; wall
+// particles take part with their no-slip velocity.
 struct VelocityGradient
 {
     StateView s;
@@ -114,26 +213,27 @@ struct VelocityGradient
     {
         const VelocityGradient& pass;
         Vec3 vi;
-        Mat3 l;
+        SymMat3 d;  // symmetric part of l_i
         SPH_HD void operator()(std::size_t j, real dx, real dy, real dz, real r2)
         {
             const StateView& s = pass.s;
             if (!s.isFluid(j) && !s.isWall(j)) return;
-            const Vec3 xij(dx, dy, dz);
-            const Vec3 gradW = xij * pass.kernel.gradientFactor(sqrt(r2));
-            l += VelocityGradientPair()(vi - pass.viscousVelocity(j), s.rho[j], s.mass[j], gradW);
+            const Vec3 gradW = Vec3(dx, dy, dz) * pass.kernel.gradientFactor(sqrt(r2));
+            d += VelocityGradientPair().symmetric(vi - pass.viscousVelocity(j), s.rho[j], s.mass[j], gradW);
         }
     };
     SPH_HD void operator()(std::size_t i) const
     {
         if (!s.isFluid(i) && !s.isWall(i)) return;
-        Sum sum{*this, viscousVelocity(i), Mat3()};
+        Sum sum{*this, viscousVelocity(i), SymMat3()};
         forEachNeighbour(s.grid, s.x, s.y, s.z, i, kernel.supportRadius(), sum);
-        visc.storeTau(i, viscousStress(sum.l, mu));
+        const real rhoi = s.rho[i];
+        visc.storeTau(i, viscousStressOfStrainRate(sum.d, mu) * (real(1) / (rhoi * rhoi)));
     }
 };
 
-// Momentum (eq. (6)) and continuity with delta-SPH (eq. (5)) of fluid particles.
+// Momentum (eq. (6)) and continuity with delta-SPH (eq. (5)) of a fluid
+// particle (launched over the fluid list).
 template <DensityDiffusion Diffusion, bool Viscous, bool ArtificialVisc>
 struct FluidRates
 {
@@ -148,11 +248,9 @@ struct FluidRates
     struct Sum
     {
         const FluidRates& pass;
-        std::size_t i;
-        Vec3 xi, vi;
-        real rhoi, pi;
-        SymMat3 taui;
-        Vec3 acc;
+        Vec3 vi;
+        real rhoi;
+        FluidMomentumSumT<real> acc;
         real densityRate;
         SPH_HD void operator()(std::size_t j, real dx, real dy, real dz, real r2)
         {
@@ -162,26 +260,22 @@ struct FluidRates
             const Vec3 xij(dx, dy, dz);
             const Vec3 gradW = xij * pass.kernel.gradientFactor(sqrt(r2));
             const Vec3 vij = vi - s.velocity(j);
-            const real rhoj = s.rho[j], mj = s.mass[j];
+            const real rhoj = s.rho[j], pj = s.p[j], mj = s.mass[j];
             // delta-SPH diffusion between fluid particles only
-            densityRate += fluid ? pass.continuity(xij, vij, rhoi, rhoj, mj, gradW) : mj * dot(vij, gradW);
+            densityRate += fluid ? pass.continuity(xij, vij, rhoi, rhoj, pj, mj, gradW) : mj * dot(vij, gradW);
             const SymMat3 tauj = Viscous ? pass.visc.loadTau(j) : SymMat3();
-            acc += pass.momentum(xij, vij, rhoi, rhoj, pi, s.p[j], mj, taui, tauj, gradW);
+            pass.momentum.add(acc, xij, vij, rhoi, rhoj, pj / (rhoj * rhoj), mj, tauj, gradW);
         }
     };
     SPH_HD void operator()(std::size_t i) const
     {
-        if (!s.isFluid(i))
-        {
-            ax[i] = ay[i] = az[i] = drho[i] = 0;
-            return;
-        }
-        Sum sum{*this, i, s.position(i), s.velocity(i), s.rho[i], s.p[i],
-                Viscous ? visc.loadTau(i) : SymMat3(), Vec3(), real(0)};
+        const real rhoi = s.rho[i];
+        Sum sum{*this, s.velocity(i), rhoi, FluidMomentumSumT<real>(), real(0)};
         forEachNeighbour(s.grid, s.x, s.y, s.z, i, kernel.supportRadius(), sum);
-        ax[i] = sum.acc.x + gravity.x;
-        ay[i] = sum.acc.y + gravity.y;
-        az[i] = sum.acc.z + gravity.z;
+        const Vec3 a = momentum.total(sum.acc, s.p[i] / (rhoi * rhoi), Viscous ? visc.loadTau(i) : SymMat3());
+        ax[i] = a.x + gravity.x;
+        ay[i] = a.y + gravity.y;
+        az[i] = a.z + gravity.z;
         drho[i] = sum.densityRate;
     }
 };

@@ -6,21 +6,56 @@
 #include "particleEngine.H"
 #include "solverSettings.H"
 #include "timeControl.H"
-#include <atomic>
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <deque>
 #include <filesystem>
-#include <algorithm>
-#include <cmath>
 #include <limits>
 
 namespace sph
 {
 namespace
 {
-std::atomic<int> stopSignal{0};
-extern "C" void onStopSignal(int sig) { stopSignal = sig; }
+// SIGINT/SIGTERM ask the time loop to write the current state and stop; a
+// second one ends the process at once (the handler restores the default).
+volatile std::sig_atomic_t stopSignal = 0;
+extern "C" void onStopSignal(int sig)
+{
+    stopSignal = sig;
+    std::signal(sig, SIG_DFL);
+}
+
+const char* signalName(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "signal"; }
+
+// Installs the stop handlers for its lifetime.
+class StopSignals
+{
+public:
+    StopSignals()
+    {
+        stopSignal = 0;
+        previousInt_ = std::signal(SIGINT, onStopSignal);
+        previousTerm_ = std::signal(SIGTERM, onStopSignal);
+    }
+    ~StopSignals()
+    {
+        std::signal(SIGINT, previousInt_);
+        std::signal(SIGTERM, previousTerm_);
+    }
+    StopSignals(const StopSignals&) = delete;
+    StopSignals& operator=(const StopSignals&) = delete;
+
+private:
+    void (*previousInt_)(int);
+    void (*previousTerm_)(int);
+};
+
+// seconds of wall time between two progress lines (the first step and the
+// last one are always reported)
+constexpr double progressInterval = 2.0;
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -58,8 +93,62 @@ std::pair<double, std::string> startingTime(const TimeControl& tc, const std::st
     return times.back();
 }
 
+// With a fixed step the time is anchor + (index - anchor index) deltaT rather
+// than a running sum: it does not drift (100 steps of 0.001 end at 0.1, not
+// 0.10000000000000007), and since the anchor is kept in the state files while
+// deltaT stays the same, a restarted run computes the very same times.
+struct TimeAnchor
+{
+    double time;
+    long index;
+    double deltaT;
+};
+
+TimeAnchor readAnchor(const StateMetadata& meta, double deltaT)
+{
+    const auto& a = meta.attributes;
+    const auto t = a.find("timeAnchor"), i = a.find("timeAnchorIndex"), d = a.find("timeAnchorDeltaT");
+    if (t != a.end() && i != a.end() && d != a.end() && std::stod(d->second) == deltaT)
+        return {std::stod(t->second), std::stol(i->second), deltaT};
+    return {meta.time, meta.timeIndex, deltaT};
+}
+
+std::string exactText(double v)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
+}
+
+// purgeWrite as in OpenFOAM: of the times this run wrote, only the newest
+// purgeWrite are kept; times that were there before the run are never removed.
+class WrittenTimes
+{
+public:
+    WrittenTimes(const std::string& caseDir, int keep) : caseDir_(caseDir), keep_(keep) {}
+    void add(const std::string& name)
+    {
+        if (keep_ <= 0) return;
+        names_.push_back(name);
+        while (names_.size() > std::size_t(keep_))
+        {
+            std::error_code ec;
+            std::filesystem::remove_all(std::filesystem::path(caseDir_) / names_.front(), ec);
+            if (ec)
+                throw FatalError("Cannot purge time", "purgeWrite: removing time folder '" + names_.front() +
+                                 "' of case '" + caseDir_ + "' failed: " + ec.message());
+            names_.pop_front();
+        }
+    }
+
+private:
+    std::string caseDir_;
+    int keep_;
+    std::deque<std::string> names_;
+};
+
 void writeTime(ParticleEngine& engine, const std::string& caseDir, const TimeControl& tc, double t, long index,
-               double dt, const std::string& startName)
+               double dt, const TimeAnchor* anchor, WrittenTimes& written)
 {
     ParticleFields host;
     engine.download(host);
@@ -70,12 +159,19 @@ void writeTime(ParticleEngine& engine, const std::string& caseDir, const TimeCon
     meta.attributes["precision"] = sizeof(real) == 4 ? "single" : "double";
     meta.attributes["backend"] = engine.backend();
     meta.attributes["application"] = "sphFsiFoam";
+    if (anchor)
+    {
+        meta.attributes["timeAnchor"] = exactText(anchor->time);
+        meta.attributes["timeAnchorIndex"] = std::to_string(anchor->index);
+        meta.attributes["timeAnchorDeltaT"] = exactText(anchor->deltaT);
+    }
     const std::string name = timeName(t, tc.timePrecision);
     std::filesystem::create_directories(caseDir + "/" + name);
     writeState(stateFilePath(caseDir, name), host, meta);
-    purgeOldTimes(caseDir, tc.purgeWrite, startName);
+    written.add(name);
     writeXdmfSeries(caseDir, xdmfName(caseDir));
     std::printf("    writing time %s (%zu particles)\n", name.c_str(), host.count());
+    std::fflush(stdout);
 }
 
 // Stability limits of the scene at the current largest speed (fluidRates.H
@@ -126,7 +222,7 @@ void printProgress(double t, long step, double dt, double wallPerStep, std::size
 {
     const double rate = wallPerStep > 0 ? double(particles) / wallPerStep : 0;
     std::printf("Time = %-12.6g step = %-8ld deltaT = %-10.4g wall/step = %8.3f ms  particle-steps/s = %9.3e"
-                "  ETA = %.0f s\n", t, step, dt, 1e3 * wallPerStep, rate, remaining);
+                "  ETA = %.0f s\n", t, step, dt, 1e3 * wallPerStep, rate, std::max(remaining, 0.0));
     std::fflush(stdout);
 }
 
@@ -160,7 +256,11 @@ void runBenchmark(ParticleEngine& engine, double dt, long steps)
 
 void runSolver(const SolverOptions& options)
 {
+    const StopSignals signals;  // from the start, so a signal during set-up also stops cleanly
     const std::string& caseDir = options.caseDir;
+    if (!std::filesystem::is_directory(caseDir))
+        throw FatalError("Missing case directory", "case directory '" + caseDir + "' does not exist (see -case)",
+                         SourceLocation{caseDir});
     const TimeControl tc = TimeControl::read(caseDir);
     const SolverSettings settings = readSolverSettings(caseDir);
     const auto [startTime, startName] = startingTime(tc, caseDir);
@@ -189,37 +289,42 @@ void runSolver(const SolverOptions& options)
         return;
     }
 
-    std::signal(SIGINT, onStopSignal);
-    std::signal(SIGTERM, onStopSignal);
-
+    // the time and step index of the state read: a restart continues them exactly
     double t = meta.time;
     long index = meta.timeIndex;
-    WriteSchedule schedule(tc, t, index);
     const long startIndex = index;
+    const TimeAnchor anchor = readAnchor(meta, tc.deltaT);
+    const TimeAnchor* fixedStep = tc.adjustTimeStep ? nullptr : &anchor;
+    WriteSchedule schedule(tc, t, dt);
+    WrittenTimes written(caseDir, tc.purgeWrite);
+    // a fixed step runs while endTime is more than half a step ahead (OpenFOAM);
+    // an adjustable one lands on endTime
+    const auto running = [&] { return tc.endTime - t > (tc.adjustTimeStep ? 1e-9 * dt : 0.5 * dt); };
     const auto wall0 = Clock::now();
     auto lastPrint = wall0;
     long stepsSincePrint = 0;
     bool writtenNow = true;
     std::printf("Starting time loop at t = %g (step %ld), endTime = %g, deltaT = %g\n\n", t, index, tc.endTime, dt);
-    while (t < tc.endTime - 1e-9 * dt)
+    std::fflush(stdout);
+    while (!stopSignal && running())
     {
         if (tc.adjustTimeStep)
         {
-            dt = adjustedDeltaT(tc, settings, engine->maxSpeed());
-            dt = std::min(dt, tc.endTime - t);  // land on endTime
+            dt = schedule.adjust(t, adjustedDeltaT(tc, settings, engine->maxSpeed()));
+            dt = std::min(dt, tc.endTime - t);
         }
         engine->step(dt);
-        t += dt;
         ++index;
+        t = fixedStep ? anchor.time + double(index - anchor.index) * dt : t + dt;
         ++stepsSincePrint;
         writtenNow = false;
-        if (schedule.due(t, index))
+        if (schedule.due(t, index, dt))
         {
-            writeTime(*engine, caseDir, tc, t, index, dt, startName);
+            writeTime(*engine, caseDir, tc, t, index, dt, fixedStep, written);
             writtenNow = true;
         }
         const double sincePrint = secondsSince(lastPrint);
-        if (sincePrint >= 2.0 || t >= tc.endTime - 1e-9 * dt)
+        if (index == startIndex + 1 || sincePrint >= progressInterval || !running() || stopSignal)
         {
             const double perStep = sincePrint / double(stepsSincePrint);
             const double stepsLeft = (tc.endTime - t) / dt;
@@ -227,14 +332,12 @@ void runSolver(const SolverOptions& options)
             lastPrint = Clock::now();
             stepsSincePrint = 0;
         }
-        if (stopSignal)
-        {
-            std::printf("\nSignal %d received at t = %g: writing the current state and stopping\n",
-                        int(stopSignal), t);
-            break;
-        }
     }
-    if (!writtenNow) writeTime(*engine, caseDir, tc, t, index, dt, startName);
+    if (stopSignal)
+        std::printf("\n%s received at t = %g (step %ld): %s\n", signalName(int(stopSignal)), t, index,
+                    writtenNow ? "the current state is on disk, stopping" : "writing the current state and stopping");
+    // the last state is always written (also when endTime is not a write time)
+    if (!writtenNow) writeTime(*engine, caseDir, tc, t, index, dt, fixedStep, written);
     const double wall = secondsSince(wall0);
     const long steps = index - startIndex;
     if (steps > 0)

@@ -35,7 +35,7 @@ struct SolverSettings
     double h() const { return hOverDp * dp; }
     double supportRadius() const { return 2 * h(); }  // Wendland C2 support
     Vec3T<double> gravity;   // constant/physicalProperties
-    Vec3T<double> domainMin, domainMax;  // particles leaving the box are removed
+    Vec3T<double> domainMin, domainMax;  // the neighbour grid covers this box
 
     FluidModel fluidModel = FluidModel::weaklyCompressible;
     DensityDiffusion densityDiffusion = DensityDiffusion::fourtakas;  // eq. (5)

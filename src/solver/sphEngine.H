@@ -67,36 +67,25 @@ struct GravityRates
 };
 
 // Algorithm 1 predictor (corrector = false) or corrector followed by the
-// final extrapolation (corrector = true).
+// final extrapolation (corrector = true), per particle
+// (integration/predictorCorrector.H).
 struct AdvanceHalfStep
 {
     MotionView m;
     StartView s;
     RateView r;
-    HalfStep half;
+    FluidPredictorCorrector scheme;
     bool corrector;
     SPH_HD void operator()(std::size_t i) const
     {
         if (!m.moves(i)) return;
-        const real vxh = half(s.vx[i], r.ax[i]), vyh = half(s.vy[i], r.ay[i]), vzh = half(s.vz[i], r.az[i]);
-        const real rhoh = half(s.rho[i], r.drho[i]);
-        // predictor moves with v^n, corrector with the corrected v^{n+1/2}
-        const real ux = corrector ? vxh : s.vx[i], uy = corrector ? vyh : s.vy[i], uz = corrector ? vzh : s.vz[i];
-        const real xh = half(s.x[i], ux), yh = half(s.y[i], uy), zh = half(s.z[i], uz);
-        if (!corrector)
-        {
-            m.vx[i] = vxh; m.vy[i] = vyh; m.vz[i] = vzh;
-            m.x[i] = xh; m.y[i] = yh; m.z[i] = zh;
-            m.rho[i] = rhoh;
-            return;
-        }
-        m.vx[i] = HalfStep::extrapolate(vxh, s.vx[i]);
-        m.vy[i] = HalfStep::extrapolate(vyh, s.vy[i]);
-        m.vz[i] = HalfStep::extrapolate(vzh, s.vz[i]);
-        m.x[i] = HalfStep::extrapolate(xh, s.x[i]);
-        m.y[i] = HalfStep::extrapolate(yh, s.y[i]);
-        m.z[i] = HalfStep::extrapolate(zh, s.z[i]);
-        m.rho[i] = HalfStep::extrapolate(rhoh, s.rho[i]);
+        const FluidState sn{Vec3(s.x[i], s.y[i], s.z[i]), Vec3(s.vx[i], s.vy[i], s.vz[i]), s.rho[i]};
+        const Vec3 a(r.ax[i], r.ay[i], r.az[i]);
+        const FluidState next = corrector ? scheme.finish(scheme.correct(sn, a, r.drho[i]), sn)
+                                          : scheme.predict(sn, a, r.drho[i]);
+        m.x[i] = next.position.x; m.y[i] = next.position.y; m.z[i] = next.position.z;
+        m.vx[i] = next.velocity.x; m.vy[i] = next.velocity.y; m.vz[i] = next.velocity.z;
+        m.rho[i] = next.density;
     }
 };
 
@@ -142,7 +131,8 @@ public:
     {
         return fields_.deviceBytes() + grid_.deviceBytes() + start_.bytes() + velocityStart_.bytes() +
                densityStart_.bytes() + acceleration_.bytes() + densityRate_.bytes() + viscousStress_.bytes() +
-               noSlipVelocity_.bytes();
+               noSlipVelocity_.bytes() + cellHasFluid_.bytes() + isFluid_.bytes() + nearWall_.bytes() +
+               offsets_.bytes() + fluidList_.bytes() + nearWallList_.bytes();
     }
 
     void step(double deltaT) override
@@ -158,13 +148,14 @@ public:
         const MotionView m = motion();
         const StartView s = startView();
         const RateView r = rates();
-        const HalfStep half{real(0.5 * deltaT)};
+        if (weaklyCompressible()) selectParticles(m, r);
+        const FluidPredictorCorrector scheme{real(deltaT)};
         timed("integration", [&] { Exec::forEach(n, SaveStart{m, s}); });
         evaluateRates(m, r);
-        timed("integration", [&] { Exec::forEach(n, AdvanceHalfStep{m, s, r, half, false}); });
+        timed("integration", [&] { Exec::forEach(n, AdvanceHalfStep{m, s, r, scheme, false}); });
         evaluateRates(m, r);
-        timed("integration", [&] { Exec::forEach(n, AdvanceHalfStep{m, s, r, half, true}); });
-        if (settings_.fluidModel == FluidModel::weaklyCompressible && settings_.fluidMaterial >= 0)
+        timed("integration", [&] { Exec::forEach(n, AdvanceHalfStep{m, s, r, scheme, true}); });
+        if (weaklyCompressible())
         {
             // pressure of the final density, so a written state is consistent
             const Material& water = settings_.fluid();
@@ -213,11 +204,57 @@ private:
         return {acceleration_.data(), acceleration_.data() + n, acceleration_.data() + 2 * n, densityRate_.data()};
     }
 
+    bool weaklyCompressible() const
+    {
+        return settings_.fluidModel == FluidModel::weaklyCompressible && settings_.fluidMaterial >= 0;
+    }
+
+    fluidPasses::StateView stateView(const engineDetail::MotionView& m)
+    {
+        return {grid_.view(), m.x, m.y, m.z, m.vx, m.vy, m.vz, fields_.template get<real>(fieldName::mass), m.rho,
+                fields_.template get<real>(fieldName::pressure), m.kind};
+    }
+
+    // indices of the particles with flag[i] != 0, in order, into list (size n); returns their count
+    std::size_t compact(const DeviceArray<CellIndex, Exec>& flag, DeviceArray<CellIndex, Exec>& list)
+    {
+        const std::size_t n = flag.size();
+        list.resize(n);
+        if (n == 0) return 0;
+        Exec::exclusiveScan(flag.data(), offsets_.data(), n);
+        CellIndex last[2];
+        Exec::toHost(&last[0], offsets_.data() + n - 1, 1);
+        Exec::toHost(&last[1], flag.data() + n - 1, 1);
+        Exec::forEach(n, fluidPasses::Compact{flag.data(), offsets_.data(), list.data()});
+        return std::size_t(last[0]) + std::size_t(last[1]);
+    }
+
+    // After the sort: the fluid list and the list of walls with fluid around
+    // them (fluidRates.H), and the state of everything that no pass visits.
+    void selectParticles(const engineDetail::MotionView& m, const engineDetail::RateView& r)
+    {
+        using namespace fluidPasses;
+        timed("selectParticles", [&] {
+            const std::size_t n = fields_.count();
+            const GridView grid = grid_.view();
+            cellHasFluid_.resize(grid_.cellCount());
+            for (auto* a : {&isFluid_, &nearWall_, &offsets_}) a->resize(n);
+            Exec::forEach(grid_.cellCount(), MarkFluidCells{grid, m.kind, cellHasFluid_.data()});
+            Exec::forEach(n, SelectParticles{grid, m.x, m.y, m.z, m.kind, cellHasFluid_.data(), isFluid_.data(),
+                                             nearWall_.data()});
+            fluidCount_ = compact(isFluid_, fluidList_);
+            nearWallCount_ = compact(nearWall_, nearWallList_);
+            Exec::forEach(n, ResetNonFluid{stateView(m), nearWall_.data(), real(settings_.fluid().rho0),
+                                           settings_.viscous ? noSlipVelocity_.data() : nullptr, n, r.ax, r.ay,
+                                           r.az, r.drho});
+        });
+    }
+
     // rates of the current (start or predicted) state
     void evaluateRates(const engineDetail::MotionView& m, const engineDetail::RateView& r)
     {
         const Vec3T<double>& g = settings_.gravity;
-        if (settings_.fluidModel == FluidModel::freeFall || settings_.fluidMaterial < 0)
+        if (!weaklyCompressible())
         {
             timed("rates", [&] {
                 Exec::forEach(fields_.count(), engineDetail::GravityRates{m.kind, r, real(g.x), real(g.y), real(g.z)});
@@ -256,24 +293,27 @@ private:
         const TaitEos eos(real(water.rho0), real(water.c0));
         const WendlandC2 kernel(real(settings_.h()));
         const Vec3 g(real(settings_.gravity.x), real(settings_.gravity.y), real(settings_.gravity.z));
-        const StateView s{grid_.view(), m.x, m.y, m.z, m.vx, m.vy, m.vz,
-                          fields_.template get<real>(fieldName::mass), m.rho,
-                          fields_.template get<real>(fieldName::pressure), m.kind};
+        const StateView s = stateView(m);
         const ViscousView visc{viscousStress_.data(), noSlipVelocity_.data(), n};
+        const std::size_t nFluid = fluidCount_, nWall = nearWallCount_;
         timed("equationOfState", [&] { Exec::forEach(n, FluidEos{s, eos}); });
         timed("wallExtrapolation", [&] {
-            Exec::forEach(n, WallExtrapolation{s, kernel, GeneralizedWall{eos, g}, Viscous ? visc.noSlip : nullptr, n});
+            const WallExtrapolation pass{s, kernel, GeneralizedWall{eos, g}, Viscous ? visc.noSlip : nullptr, n};
+            Exec::forEach(nWall, OverList<WallExtrapolation>{nearWallList_.data(), pass});
         });
         if constexpr (Viscous)
             timed("velocityGradient", [&] {
-                Exec::forEach(n, VelocityGradient{s, visc, kernel, real(water.mu)});
+                const VelocityGradient pass{s, visc, kernel, real(water.mu)};
+                Exec::forEach(nFluid, OverList<VelocityGradient>{fluidList_.data(), pass});
+                Exec::forEach(nWall, OverList<VelocityGradient>{nearWallList_.data(), pass});
             });
         const ContinuityPair<Diffusion> continuity(eos, kernel.h, real(settings_.delta), g);
         const FluidMomentumPairT<real, ArtificialVisc, Viscous> momentum{
             ArtificialViscosity(eos, kernel.h, real(settings_.beta1), real(settings_.beta2))};
         timed("fluidRates", [&] {
-            Exec::forEach(n, FluidRates<Diffusion, Viscous, ArtificialVisc>{s, visc, kernel, continuity, momentum, g,
-                                                                            r.ax, r.ay, r.az, r.drho});
+            using Pass = FluidRates<Diffusion, Viscous, ArtificialVisc>;
+            const Pass pass{s, visc, kernel, continuity, momentum, g, r.ax, r.ay, r.az, r.drho};
+            Exec::forEach(nFluid, OverList<Pass>{fluidList_.data(), pass});
         });
     }
 
@@ -292,6 +332,10 @@ private:
     NeighbourGrid<Exec> grid_;
     DeviceArray<real, Exec> start_, velocityStart_, densityStart_, acceleration_, densityRate_;
     DeviceArray<real, Exec> viscousStress_, noSlipVelocity_;  // only with the viscous term
+    // the particles the fluid passes visit (selectParticles)
+    DeviceArray<std::uint8_t, Exec> cellHasFluid_;
+    DeviceArray<CellIndex, Exec> isFluid_, nearWall_, offsets_, fluidList_, nearWallList_;
+    std::size_t fluidCount_ = 0, nearWallCount_ = 0;
     bool timing_ = false;
     StageTimings timings_;
 };

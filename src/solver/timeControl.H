@@ -27,15 +27,31 @@ struct TimeControl
     static TimeControl read(const std::string& caseDir);
 };
 
-// Decides when to write: after step 'timeIndex' ending at time t.
+// Decides when to write, as OpenFOAM's Time does:
+//   timeStep   after every step whose (absolute) time index is a multiple of
+//              writeInterval
+//   runTime    after the step that crosses startTime + k writeInterval, counting
+//              a time within half a step before it as reached, so round-off in
+//              the accumulated time neither skips nor doubles a write
+//   adjustableRunTime  the same, and adjust() shortens an adjustable step so
+//              that steps land on the write times
+// Unlike OpenFOAM the write times count from controlDict's startTime, not from
+// the time a run restarts at, so a run stopped by a signal and restarted
+// writes the same times as an uninterrupted one (and restarts bit-identically).
 class WriteSchedule
 {
 public:
-    WriteSchedule(const TimeControl& tc, double startTime, long startIndex);
-    bool due(double t, long timeIndex);  // true once per write interval
+    // startTime: where this run starts (a write time or not); firstDeltaT: its first step
+    WriteSchedule(const TimeControl& tc, double startTime, double firstDeltaT);
+    // after the step timeIndex of size deltaT that ended at time t
+    bool due(double t, long timeIndex, double deltaT);
+    // adjustableRunTime: the step from t no larger than deltaT after which a
+    // whole number of equal steps reaches the next write time; deltaT otherwise
+    double adjust(double t, double deltaT) const;
+
 private:
+    long writeIndex(double t, double deltaT) const;  // runTime: intervals reached at t
     const TimeControl& tc_;
-    double nextTime_;
-    long startIndex_;
+    long lastWriteIndex_ = 0;
 };
 }

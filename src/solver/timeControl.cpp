@@ -1,4 +1,5 @@
 #include "timeControl.H"
+#include <algorithm>
 #include <cmath>
 
 namespace sph
@@ -37,24 +38,31 @@ TimeControl TimeControl::read(const std::string& caseDir)
     return tc;
 }
 
-WriteSchedule::WriteSchedule(const TimeControl& tc, double startTime, long startIndex)
-    : tc_(tc), startIndex_(startIndex)
+WriteSchedule::WriteSchedule(const TimeControl& tc, double startTime, double firstDeltaT)
+    : tc_(tc), lastWriteIndex_(writeIndex(startTime, firstDeltaT))
 {
-    // next multiple of writeInterval after startTime
-    const double k = std::floor(startTime / tc.writeInterval + 1e-9) + 1;
-    nextTime_ = k * tc.writeInterval;
 }
 
-bool WriteSchedule::due(double t, long timeIndex)
+long WriteSchedule::writeIndex(double t, double deltaT) const
 {
-    if (tc_.writeControl == WriteControl::timeStep)
-        return (timeIndex - startIndex_) % long(tc_.writeInterval) == 0;
-    // a small tolerance absorbs round-off in the accumulated time
-    if (t >= nextTime_ - 1e-9 * tc_.writeInterval)
-    {
-        while (nextTime_ <= t + 1e-9 * tc_.writeInterval) nextTime_ += tc_.writeInterval;
-        return true;
-    }
-    return false;
+    return long(std::floor((t - tc_.startTime + 0.5 * deltaT) / tc_.writeInterval));
+}
+
+bool WriteSchedule::due(double t, long timeIndex, double deltaT)
+{
+    if (tc_.writeControl == WriteControl::timeStep) return timeIndex % long(tc_.writeInterval) == 0;
+    const long k = writeIndex(t, deltaT);
+    if (k <= lastWriteIndex_) return false;
+    lastWriteIndex_ = k;
+    return true;
+}
+
+double WriteSchedule::adjust(double t, double deltaT) const
+{
+    if (tc_.writeControl != WriteControl::adjustableRunTime) return deltaT;
+    const double toNextWrite = tc_.startTime + double(lastWriteIndex_ + 1) * tc_.writeInterval - t;
+    if (!(toNextWrite > 0)) return deltaT;
+    const double steps = std::ceil(toNextWrite / deltaT * (1 - 1e-12));
+    return toNextWrite / std::max(steps, 1.0);
 }
 }

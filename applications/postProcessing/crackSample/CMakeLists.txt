@@ -1,1 +1,2 @@
-# placeholder
+add_executable(crackSample crackSample.cpp)
+target_link_libraries(crackSample PRIVATE sphSampling sphAppCommon)

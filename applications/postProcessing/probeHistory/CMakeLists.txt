@@ -1,1 +1,2 @@
-# placeholder
+add_executable(probeHistory probeHistory.cpp)
+target_link_libraries(probeHistory PRIVATE sphSampling sphAppCommon)

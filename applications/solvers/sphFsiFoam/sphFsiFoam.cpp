@@ -18,9 +18,11 @@ int main(int argc, char** argv)
         sph::SolverOptions o;
         o.caseDir = args.caseDir();
         o.device = args.get("device", "auto");
-        o.benchmarkSteps = long(args.getNumber("benchmark", 0));
-        if (args.found("benchmark") && o.benchmarkSteps <= 0)
-            throw sph::FatalError("Bad command line", "-benchmark needs a number of steps > 0");
+        const double steps = args.getNumber("benchmark", 0);
+        if (args.found("benchmark") && (steps < 1 || steps != double(long(steps))))
+            throw sph::FatalError("Bad command line", "-benchmark needs a whole number of steps > 0, not '" +
+                                                          args.get("benchmark") + "'");
+        o.benchmarkSteps = long(steps);
         sph::runSolver(o);
     });
 }

@@ -99,18 +99,3 @@ TEST(TimeDirectories, caseWithoutTimesOrWithoutDirectoryIsAnError)
     EXPECT_THROW(listTimes(dir / "absent"), FatalError);
 }
 
-TEST(TimeDirectories, purgeKeepsTheLatestAndTheStartTime)
-{
-    test::ScratchDirectory dir("purge");
-    for (const char* t : {"0", "0.1", "0.2", "0.3", "0.4"}) makeTime(dir, t);
-    makeTime(dir, "constant");
-
-    EXPECT_TRUE(purgeOldTimes(dir.str(), 0, "0").empty());
-    EXPECT_TRUE(purgeOldTimes(dir.str(), 4, "0").empty());
-    EXPECT_EQ(purgeOldTimes(dir.str(), 2, "0"), (std::vector<std::string>{"0.1", "0.2"}));
-    EXPECT_EQ(names(listTimes(dir.str())), (std::vector<std::string>{"0", "0.3", "0.4"}));
-    EXPECT_TRUE(fs::exists(dir.path() / "constant"));
-
-    EXPECT_EQ(purgeOldTimes(dir.str(), 1), (std::vector<std::string>{"0", "0.3"}));
-    EXPECT_EQ(names(listTimes(dir.str())), (std::vector<std::string>{"0.4"}));
-}

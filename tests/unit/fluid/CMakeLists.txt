@@ -7,5 +7,6 @@ sph_add_gtest(fluidUnitTests
     generalizedWallTest.cpp
     timeStepLimitsTest.cpp
     predictorCorrectorTest.cpp
+    fluidSumsTest.cpp
   LIBS sphCore
   LABELS unit)

@@ -1,5 +1,5 @@
 // Predictor-corrector of Algorithm 1.
-#include "fluid/predictorCorrector.H"
+#include "integration/predictorCorrector.H"
 #include "fluidTestUtils.H"
 #include <gtest/gtest.h>
 

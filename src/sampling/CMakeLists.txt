@@ -1,0 +1,30 @@
+# Post-processing of the written states: time selection (-time, -latestTime),
+# samplers selected by type (front, particle, body, point), reference data,
+# error metrics, gnuplot plots, and the fracture summary of crackSample.
+find_program(SPH_GNUPLOT_EXECUTABLE gnuplot)
+if(NOT SPH_GNUPLOT_EXECUTABLE)
+  message(STATUS "sphFsiFoam: gnuplot not found; probeHistory -plot will stop with an error")
+  set(SPH_GNUPLOT_EXECUTABLE "")
+endif()
+
+add_library(sphSampling STATIC
+  timeSelection.cpp
+  stateFieldAccess.cpp
+  caseBodies.cpp
+  frontPosition.cpp
+  shepardInterpolation.cpp
+  sampler.cpp
+  frontSampler.cpp
+  particleSampler.cpp
+  bodySampler.cpp
+  pointSampler.cpp
+  samplerRegistry.cpp
+  referenceData.cpp
+  errorMetric.cpp
+  samplerOutput.cpp
+  gnuplotPlot.cpp
+  probeHistory.cpp
+  fractureSummary.cpp
+  crackSample.cpp)
+target_link_libraries(sphSampling PUBLIC sphCaseIO sphDictionary)
+target_compile_definitions(sphSampling PRIVATE SPH_GNUPLOT_EXECUTABLE="${SPH_GNUPLOT_EXECUTABLE}")

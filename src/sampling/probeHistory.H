@@ -1,0 +1,54 @@
+// probeHistory: samples the written states of a case with the samplers of
+// system/probeHistoryDict, writes postProcessing/<name>/<startTime>/<name>.dat,
+// and for a sampler with a reference computes its error metric
+// (postProcessing/<name>/<name>.metric) and, with -plot, draws
+// postProcessing/<name>/<name>.png (sampled columns against time, or the
+// sampled curve over the reference on the reference's axes).
+//
+// system/probeHistoryDict:
+//   samplers
+//   {
+//       front { type front; phase fluid; axis x;
+//               reference { file "constant/validation/x.csv"; xColumn T; yColumn Z;
+//                           xScale #eval{ sqrt(2*9.81/0.05715) }; yScale #eval{ 1/0.05715 }; }
+//               metric { type arrivalTimeRms; minY 1.2; } }
+//       tip   { type particle; body gate; position (0.29 0.05 0.079); fields (displacement velocity); }
+//       gate  { type body; body gate; }
+//       p1    { type point; position (0.4 0.05 0.01); }
+//   }
+// The sampler types are those of samplerRegistry.H; the reference and metric
+// sub-dictionaries those of referenceData.H and errorMetric.H.
+#pragma once
+#include "errorMetric.H"
+#include "samplerOutput.H"
+#include "timeSelection.H"
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace sph
+{
+inline constexpr const char* probeHistoryDictName = "system/probeHistoryDict";
+
+struct ProbeHistoryOptions
+{
+    std::string caseDir = ".";
+    TimeSelection times;  // default: all
+    bool plot = false;
+};
+
+struct SamplerReport
+{
+    std::string name, type;
+    SampledSeries series;
+    std::string dataFile;
+    bool hasMetric = false;
+    std::string metricType, metricFile;
+    MetricResult metric;
+    std::string pngFile;  // "" without -plot
+};
+
+// Runs the whole tool; progress and results go to log. FatalError for a
+// missing case, dictionary, field, body, reference ... (located).
+std::vector<SamplerReport> runProbeHistory(const ProbeHistoryOptions& options, std::ostream& log);
+}

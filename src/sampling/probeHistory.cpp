@@ -1,0 +1,202 @@
+#include "probeHistory.H"
+#include "caseIO/timeDirectories.H"
+#include "gnuplotPlot.H"
+#include "referenceData.H"
+#include "samplerRegistry.H"
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+namespace fs = std::filesystem;
+
+namespace sph
+{
+namespace
+{
+struct SamplerSetup
+{
+    std::unique_ptr<Sampler> sampler;
+    bool hasReference = false;
+    ReferenceSpec reference;
+    Curve referenceCurve;
+    bool hasMetric = false;
+    MetricSpec metric;
+    Dictionary dict;
+};
+
+std::vector<SamplerSetup> readSamplers(const std::string& caseDir)
+{
+    const std::string path = (fs::path(caseDir) / probeHistoryDictName).string();
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec))
+        throw FatalError("Missing dictionary", "cannot find " + path + " (the samplers of probeHistory)",
+                         SourceLocation{path});
+    const Dictionary top = Dictionary::readFile(path);
+    top.checkKeywords({"samplers"});
+    const Dictionary& samplers = top.subDict("samplers");
+    std::vector<SamplerSetup> setups;
+    for (const Entry& e : samplers.entries())
+    {
+        if (!e.isDict()) samplers.fail(e.keyword, "sampler '" + e.keyword + "' must be a dictionary { type ...; }");
+        const Dictionary& d = *e.dict;
+        SamplerSetup s;
+        s.sampler = newSampler(e.keyword, d);
+        s.dict = d;
+        if (d.found("reference"))
+        {
+            s.hasReference = true;
+            s.reference = readReferenceSpec(d.subDict("reference"), caseDir);
+            s.referenceCurve = readReferenceCsv(s.reference.file, s.reference.xColumn, s.reference.yColumn,
+                                                d.entry("reference").where);
+        }
+        if (d.found("metric"))
+        {
+            if (!s.hasReference) d.fail("metric", "a metric needs a reference { file ...; } to compare with");
+            s.metric = readMetricSpec(d.subDict("metric"));
+            s.hasMetric = true;
+        }
+        setups.push_back(std::move(s));
+    }
+    if (setups.empty())
+    {
+        std::string types;
+        for (const std::string& t : samplerTypeNames()) types += " " + t;
+        top.fail("samplers", "no samplers are defined; valid sampler types:" + types);
+    }
+    return setups;
+}
+
+std::string valueText(double v)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
+// index of the sampled column the reference maps to
+std::size_t referenceColumn(const SamplerSetup& s, const std::vector<std::string>& columns)
+{
+    if (s.reference.column.empty()) return 0;
+    const auto it = std::find(columns.begin(), columns.end(), s.reference.column);
+    if (it != columns.end()) return std::size_t(it - columns.begin());
+    std::string list;
+    for (const std::string& c : columns) list += " " + c;
+    s.dict.subDict("reference").fail("column", "sampler '" + s.sampler->name() + "' has no column '" +
+                                                   s.reference.column + "'; its columns are:" + list);
+}
+
+void plot(const SamplerSetup& s, SamplerReport& r, const std::string& caseDir, std::size_t refColumn)
+{
+    PlotRequest req;
+    req.png = (fs::path(samplerOutputDir(caseDir, r.name)) / (r.name + ".png")).string();
+    req.title = r.name + " (" + r.type + ")";
+    if (s.hasReference)
+    {
+        const std::string refData = (fs::path(samplerOutputDir(caseDir, r.name)) / (r.name + ".reference.dat")).string();
+        std::string text = "# " + s.reference.title + ": " + s.reference.file + "\n# " + s.reference.xColumn + " " +
+                           s.reference.yColumn + "\n";
+        for (std::size_t k = 0; k < s.referenceCurve.x.size(); ++k)
+            text += valueText(s.referenceCurve.x[k]) + " " + valueText(s.referenceCurve.y[k]) + "\n";
+        writeTextFile(refData, text);
+        req.xLabel = s.reference.xColumn + " = time * " + valueText(s.reference.xScale);
+        req.yLabel = s.reference.yColumn + " = " + r.series.columns[refColumn] + " * " + valueText(s.reference.yScale);
+        if (r.hasMetric) req.title += ", " + r.metricType + ": " + metricText(r.metric);
+        req.series.push_back({r.dataFile, 1, int(refColumn) + 2, s.reference.xScale, s.reference.yScale,
+                              "sphFsiFoam " + r.series.columns[refColumn], false});
+        req.series.push_back({refData, 1, 2, 1, 1, s.reference.title, true});
+    }
+    else
+    {
+        req.xLabel = "time [s]";
+        req.yLabel = r.series.columns.size() == 1 ? r.series.columns[0] : "value";
+        for (std::size_t c = 0; c < r.series.columns.size(); ++c)
+            req.series.push_back({r.dataFile, 1, int(c) + 2, 1, 1, r.series.columns[c], false});
+    }
+    plotPng(req);
+    r.pngFile = req.png;
+}
+}
+
+std::vector<SamplerReport> runProbeHistory(const ProbeHistoryOptions& options, std::ostream& log)
+{
+    const std::string& caseDir = options.caseDir;
+    const auto all = listTimes(caseDir);  // FatalError for a missing case directory
+    std::vector<SamplerSetup> setups = readSamplers(caseDir);
+    const auto times = selectTimes(caseDir, options.times);
+
+    std::vector<std::string> required;
+    for (const SamplerSetup& s : setups)
+        for (const std::string& f : s.sampler->requiredFields())
+            if (std::find(required.begin(), required.end(), f) == required.end()) required.push_back(f);
+
+    const SampledState initial = readSampledState(caseDir, all.front().first, all.front().second, required);
+    std::vector<SamplerReport> reports;
+    for (SamplerSetup& s : setups)
+    {
+        s.sampler->start(initial);
+        SamplerReport r;
+        r.name = s.sampler->name();
+        r.type = s.sampler->type();
+        r.series.columns = s.sampler->columns();
+        r.dataFile = samplerDataPath(caseDir, r.name, times.front().second);
+        reports.push_back(std::move(r));
+        log << "Sampler " << s.sampler->name() << " (" << s.sampler->type() << ")\n";
+        for (const std::string& line : s.sampler->description()) log << "    " << line << "\n";
+    }
+    log << "\n";
+
+    for (const auto& t : times)
+    {
+        const SampledState state =
+            t.second == initial.timeName ? initial : readSampledState(caseDir, t.first, t.second, required);
+        log << "Time = " << t.second << "\n";
+        for (std::size_t k = 0; k < setups.size(); ++k)
+        {
+            const std::vector<double> row = setups[k].sampler->sample(state);
+            SampledSeries& series = reports[k].series;
+            series.times.push_back(state.time);
+            series.rows.push_back(row);
+            log << "    " << reports[k].name << ":";
+            for (std::size_t c = 0; c < row.size() && c < 6; ++c) log << " " << series.columns[c] << " " << valueText(row[c]);
+            log << (row.size() > 6 ? " ..." : "") << "\n";
+        }
+    }
+    log << "\n";
+
+    for (std::size_t k = 0; k < setups.size(); ++k)
+    {
+        SamplerSetup& s = setups[k];
+        SamplerReport& r = reports[k];
+        writeSamplerData(r.dataFile, *s.sampler, r.series);
+        log << "Wrote " << r.dataFile << "\n";
+        std::size_t refColumn = 0;
+        if (s.hasReference) refColumn = referenceColumn(s, r.series.columns);
+        if (s.hasMetric)
+        {
+            Curve sampled;
+            for (std::size_t i = 0; i < r.series.times.size(); ++i)
+            {
+                sampled.x.push_back(r.series.times[i] * s.reference.xScale);
+                sampled.y.push_back(r.series.rows[i][refColumn] * s.reference.yScale);
+            }
+            r.hasMetric = true;
+            r.metricType = s.metric.type;
+            r.metric = s.metric.function(sampled, s.referenceCurve, s.metric.filter);
+            r.metricFile = (fs::path(samplerOutputDir(caseDir, r.name)) / (r.name + ".metric")).string();
+            writeTextFile(r.metricFile, metricText(r.metric) + "\n");
+            log << r.name << ": " << r.metricType << " against " << s.reference.title << ": " << metricText(r.metric)
+                << "\nWrote " << r.metricFile << "\n";
+            if (r.metric.missed)
+                log << "Warning: " << r.metric.missed << " reference point(s) lie beyond the sampled curve "
+                    << "(not reached or outside the sampled times) and are not in the metric\n";
+        }
+        if (options.plot)
+        {
+            plot(s, r, caseDir, refColumn);
+            log << "Wrote " << r.pngFile << "\n";
+        }
+    }
+    return reports;
+}
+}
