@@ -27,9 +27,10 @@
 // taken about the neighbour's state (rho_j, p_j), which is exact for eq. (4):
 //   rho^H_ij = rho_j [ (1 + rho_j g . x_ij / (p0 + p_j))^(1/gamma) - 1 ]
 // since rho0 (1 + (p_j + dp)/p0)^(1/gamma) = rho_j (1 + dp/(p0 + p_j))^(1/gamma).
-// It reduces to the paper's form at p_j = 0, rho_j = rho0. It is evaluated as
-// rho_j expm1(log1p(x)/gamma), the same function without the cancellation of
-// "pow(1 + x, 1/gamma) - 1" for the small x (|x| < 1e-2) of neighbours.
+// It reduces to the paper's form at p_j = 0, rho_j = rho0, and costs the same one
+// pow per pair. (In single precision "pow(1 + x, 1/gamma) - 1" loses digits for the
+// small x (|x| < 1e-2) of neighbours: its absolute error is about rho_j 1e-7, the
+// round-off of the density itself.)
 // (Check of the sign: with g = (0,0,-|g|) and i above j, g . x_ij < 0 so
 // rho^H_ij < 0, as hydrostatic rho_i - rho_j.)
 //
@@ -66,7 +67,7 @@ struct ContinuityPairT
     SPH_HD T hydrostaticDensityDifference(const Vec3T<T>& xij, T rhoj, T pj) const
     {
         const T x = rhoj * dot(gravity, xij) / (eos.p0 + pj);
-        return rhoj * std::expm1(std::log1p(x) / eos.gamma);
+        return rhoj * (std::pow(T(1) + x, T(1) / eos.gamma) - T(1));
     }
 
     // eq. (5), delta-SPH term alone (zero for DensityDiffusion::none)

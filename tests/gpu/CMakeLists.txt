@@ -1,6 +1,5 @@
 # Tests of the CUDA backend: built whenever CUDA is enabled (CI compiles them),
 # run only on a machine with a GPU (ctest -L gpu).
 if(SPH_HAVE_CUDA)
-  sph_add_gtest(gpuBackendTests SOURCES gpuBackendTest.cu LIBS sphSolver LABELS gpu)
-  set_target_properties(gpuBackendTests PROPERTIES CUDA_SEPARABLE_COMPILATION OFF)
+  sph_add_gtest(gpuBackendTests SOURCES gpuBackendTest.cu cpuGpuAgreementTest.cu LIBS sphSolver LABELS gpu)
 endif()

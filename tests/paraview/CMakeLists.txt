@@ -6,7 +6,7 @@ find_program(SPH_XVFB_RUN xvfb-run)
 sph_add_gtest(paraviewRenderTests
   SOURCES renderStateTest.cpp
   LIBS sphCaseIO
-  LABELS unit
+  LABELS unit paraview
   TIMEOUT 120)
 target_include_directories(paraviewRenderTests PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/caseIO)
 target_compile_definitions(paraviewRenderTests PRIVATE

@@ -6,7 +6,7 @@ find_program(SPH_XVFB_RUN xvfb-run)
 sph_add_gtest(tutorialTests
   SOURCES damBreak3DRenderTest.cpp tutorialDictionariesTest.cpp
   LIBS sphAppTestSupport
-  LABELS tutorial
+  LABELS tutorial paraview
   TIMEOUT 180)
 target_compile_definitions(tutorialTests PRIVATE
   SPH_PVBATCH="${SPH_PVBATCH}"

@@ -13,6 +13,8 @@ namespace
 const real rho0 = 1000, c0 = 20, h = real(0.013), delta = real(0.1);
 const Vec3 gravity(0, 0, real(-9.81));
 const TaitEos eos(rho0, c0);
+// pow(1 + x, 1/gamma) - 1 for |x| ~ 1e-3 keeps about gamma ulp(1) / |x| of relative precision
+const double hydrostaticRoundOff = std::is_same<real, float>::value ? 5e-4 : 1e-9;
 
 template <DensityDiffusion D>
 ContinuityPair<D> continuity()
@@ -73,10 +75,11 @@ TEST(Continuity, HydrostaticDensityDifferenceHandValue)
     const double p0 = 20.0 * 20.0 * 1000.0 / 7.0;
     const double paper = 1000 * (std::pow(1 - 1000 * 9.81 * dz / p0, 1.0 / 7.0) - 1);
     EXPECT_LT(paper, 0);
-    EXPECT_LT(relErr(c.hydrostaticDensityDifference(Vec3(0, 0, real(dz)), 1000, 0), paper), 1e-5);
+    EXPECT_LT(relErr(c.hydrostaticDensityDifference(Vec3(0, 0, real(dz)), 1000, 0), paper), hydrostaticRoundOff);
     const double rhoj = 1004, pj = 2000;
     const double atDepth = rhoj * (std::pow(1 - rhoj * 9.81 * dz / (p0 + pj), 1.0 / 7.0) - 1);
-    EXPECT_LT(relErr(c.hydrostaticDensityDifference(Vec3(0, 0, real(dz)), real(rhoj), real(pj)), atDepth), 1e-5);
+    EXPECT_LT(relErr(c.hydrostaticDensityDifference(Vec3(0, 0, real(dz)), real(rhoj), real(pj)), atDepth),
+              hydrostaticRoundOff);
 }
 
 // At any depth rho^H_ij is the exact Tait density difference rho(p_i) - rho(p_j)
@@ -93,9 +96,12 @@ TEST(Continuity, HydrostaticDensityDifferenceIsExactForTheEos)
             const double pi = pj + rhoj * -9.81 * double(xij.z);
             const double exact = e.density(pi) - rhoj;
             const double got = c.hydrostaticDensityDifference(xij, real(rhoj), real(pj));
-            EXPECT_LT(relErr(got, exact), 2e-5) << "p_j = " << pj;
+            EXPECT_LT(relErr(got, exact), hydrostaticRoundOff) << "p_j = " << pj;
             const double paper = 1000 * (std::pow(1 + 1000 * -9.81 * double(xij.z) / e.p0, 1.0 / 7.0) - 1);
-            if (pj >= 5000) EXPECT_GT(relErr(paper, exact), 0.5 * (1 - 1 / 7.0) * pj / e.p0);
+            if (pj >= 5000)
+            {
+                EXPECT_GT(relErr(paper, exact), 0.5 * (1 - 1 / 7.0) * pj / e.p0);
+            }
         }
 }
 

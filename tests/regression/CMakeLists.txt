@@ -1,0 +1,17 @@
+# Regression tests: the real executables on (coarse, shortened) tutorial cases,
+# the written state compared with physics. Each test takes well under 3 minutes
+# on 2 cores; ctest -L regression.
+sph_add_gtest(regressionTests
+  SOURCES
+    regressionCase.cpp
+    stateMetrics.cpp
+    hydrostaticTankTest.cpp
+    damBreakFrontTest.cpp
+    timeStepRefusalTest.cpp
+  LIBS sphCaseIO sphDictionary
+  LABELS regression
+  TIMEOUT 400)
+target_compile_definitions(regressionTests PRIVATE
+  SPH_BLOCKPARTICLES_EXE="$<TARGET_FILE:blockParticles>"
+  SPH_SPHFSIFOAM_EXE="$<TARGET_FILE:sphFsiFoam>")
+add_dependencies(regressionTests blockParticles sphFsiFoam)

@@ -1,0 +1,54 @@
+#include "regressionCase.H"
+#include "caseIO/timeDirectories.H"
+#include "dictionary/dictionary.H"
+#include "sphCore/fatalError.H"
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace sph::regression
+{
+std::string copyTutorial(const std::string& tutorial, const std::string& tag)
+{
+    const fs::path source = fs::path(SPH_SOURCE_DIR) / "tutorials" / tutorial;
+    const fs::path target = fs::temp_directory_path() / ("sphRegression-" + tag + "-" + std::to_string(getpid()));
+    fs::remove_all(target);
+    fs::create_directories(target);
+    for (const char* part : {"system", "constant"}) fs::copy(source / part, target / part, fs::copy_options::recursive);
+    return target.string();
+}
+
+void setEntry(const std::string& dictFile, const std::string& key, const std::string& valueText)
+{
+    Dictionary d = Dictionary::readFile(dictFile);
+    d.set(key, valueText);
+    d.writeFile(dictFile);
+}
+
+RunResult runOnCase(const std::string& executable, const std::string& caseDir, const std::string& arguments)
+{
+    const std::string log = caseDir + "/log." + fs::path(executable).filename().string();
+    const std::string command = "OMP_NUM_THREADS=1 '" + executable + "' -case '" + caseDir + "' " + arguments +
+                                " > '" + log + "' 2>&1";
+    RunResult r;
+    const int status = std::system(command.c_str());
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::ifstream in(log);
+    std::ostringstream text;
+    text << in.rdbuf();
+    r.output = text.str();
+    return r;
+}
+
+std::string latestStatePath(const std::string& caseDir)
+{
+    const auto times = listTimes(caseDir);
+    if (times.empty()) throw FatalError("No state", "case '" + caseDir + "' has no time folder");
+    return stateFilePath(caseDir, times.back().second);
+}
+}
