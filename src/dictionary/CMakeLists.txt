@@ -9,5 +9,7 @@ add_library(sphDictionary STATIC
   dictionaryLookup.cpp
   dictionaryEdit.cpp
   dictionaryWrite.cpp
+  dictionaryTextEdit.cpp
+  dictionaryEditCheck.cpp
   nearestWord.cpp)
 target_link_libraries(sphDictionary PUBLIC sphCore)

@@ -14,9 +14,13 @@
 // A later entry replaces an earlier one of the same keyword; two
 // sub-dictionaries of the same keyword merge. Guards: 64 levels of nesting,
 // 16 nested #includes, 1e6 tokens of $var expansion, 16 MiB per file.
+// Entries read straight from a file's text remember where they are written
+// (Entry::span), so sphDictionary can edit the text in place
+// (dictionaryTextEdit.H).
 #pragma once
 #include "sphCore/fatalError.H"
 #include <array>
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,6 +51,20 @@ struct Token
 
 class Dictionary;
 
+// Where an entry is written, as byte offsets into its file's text. Known only
+// for entries read straight from text; entries made by a $variable copy, by
+// splicing or by editing in memory have none.
+struct TextSpan
+{
+    static constexpr std::size_t none = static_cast<std::size_t>(-1);
+    std::string file;               // the file whose text the offsets index
+    std::size_t begin = none;       // the keyword's first character
+    std::size_t valueBegin = none;  // the value's first character (the '{' of a block)
+    std::size_t valueEnd = none;    // one past the value's last character (the '}' of a block)
+    std::size_t end = none;         // one past the terminating ';' (the '}' of a block)
+    bool known() const { return begin != none; }
+};
+
 // A keyword's entry: either a sub-dictionary or a token stream value.
 struct Entry
 {
@@ -54,6 +72,8 @@ struct Entry
     SourceLocation where;              // file and line range of the whole entry
     std::vector<Token> tokens;         // value tokens (without the trailing ';')
     std::shared_ptr<Dictionary> dict;  // non-null for a sub-dictionary entry
+    TextSpan span;                     // its text in where.file, if read from there
+    bool expanded = false;             // the value came (partly) from $variables, #eval or a copy
     bool isDict() const { return dict != nullptr; }
 };
 
@@ -80,6 +100,10 @@ public:
     const std::string& scopeName() const { return scope_; }
     const std::string& fileName() const { return file_; }
     SourceLocation where() const { return where_; }
+    // The text of the entry whose { } block this dictionary was read from (the
+    // FoamFile header's too; the last block of merged ones); unknown for the
+    // top level and for copies.
+    const TextSpan& textSpan() const { return text_; }
     // The FoamFile header of the top-level file (nullptr if it had none);
     // kept apart from the entries, as OpenFOAM does, and written by toString().
     const Dictionary* header() const { return header_.get(); }
@@ -154,6 +178,7 @@ private:
     Dictionary* descend(const std::string& scopedKey, std::string& leaf, bool create);
     std::string scope_, file_;
     SourceLocation where_;
+    TextSpan text_;
     std::vector<Entry> entries_;
     Dictionary* parent_ = nullptr;
     std::shared_ptr<Dictionary> header_;

@@ -5,7 +5,7 @@
 namespace sph
 {
 Dictionary::Dictionary(const Dictionary& other)
-    : scope_(other.scope_), file_(other.file_), where_(other.where_), entries_(other.entries_)
+    : scope_(other.scope_), file_(other.file_), where_(other.where_), text_(other.text_), entries_(other.entries_)
 {
     for (auto& e : entries_)
         if (e.dict) e.dict = std::make_shared<Dictionary>(*e.dict);
@@ -15,7 +15,7 @@ Dictionary::Dictionary(const Dictionary& other)
 
 Dictionary::Dictionary(Dictionary&& other) noexcept
     : scope_(std::move(other.scope_)), file_(std::move(other.file_)), where_(std::move(other.where_)),
-      entries_(std::move(other.entries_)), parent_(other.parent_), header_(std::move(other.header_))
+      text_(other.text_), entries_(std::move(other.entries_)), parent_(other.parent_), header_(std::move(other.header_))
 {
     adoptChildren();
 }
@@ -34,6 +34,7 @@ Dictionary& Dictionary::operator=(Dictionary&& other) noexcept
         scope_ = std::move(other.scope_);
         file_ = std::move(other.file_);
         where_ = std::move(other.where_);
+        text_ = other.text_;
         entries_ = std::move(other.entries_);
         header_ = std::move(other.header_);
         adoptChildren();

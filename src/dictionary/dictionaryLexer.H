@@ -1,4 +1,4 @@
-// Splits OpenFOAM dictionary text into tokens with their line numbers.
+// Splits OpenFOAM dictionary text into tokens with their lines and byte ranges.
 // Comments are dropped; "#eval{ ... }" becomes one token holding the raw
 // expression text. Errors (unterminated comment, string, ${ or #eval{) throw
 // FatalError with file:line.
@@ -17,6 +17,7 @@ struct LexToken
     double number = 0;
     int line = 0;       // first line
     int lastLine = 0;   // last line (differs for multi-line strings and #eval{ })
+    std::size_t offset = 0, endOffset = 0;  // byte range of the token in the text
 
     bool is(char c) const { return kind == Kind::punctuation && text.size() == 1 && text[0] == c; }
     Token token() const;

@@ -51,9 +51,11 @@ public:
             skipSpaceAndComments();
             LexToken t;
             t.line = line_;
+            t.offset = i_;
             if (i_ >= s_.size())
             {
                 t.lastLine = line_;
+                t.endOffset = i_;
                 out.push_back(t);
                 return out;
             }
@@ -68,6 +70,7 @@ public:
             else readWord(t);
             t.lastLine = line_;
             if (t.kind == LexToken::Kind::word && t.text == "#eval") readEval(t);
+            t.endOffset = i_;
             out.push_back(std::move(t));
         }
     }

@@ -49,6 +49,8 @@ private:
     void charge(std::size_t tokens, const SourceLocation& where);
 
     static void addEntry(Dictionary& d, Entry e);
+    // d and below no longer stand for text (their spans are cleared); copied: mark them expanded
+    static void forgetText(Dictionary& d, bool copied);
     static std::size_t countTokens(const Dictionary& d);
     static int nestingBelow(const Dictionary& d);  // levels of sub-dictionaries below d
 

@@ -127,8 +127,10 @@ Entry DictionaryParser::parseValue(Dictionary& scope, const std::string& key, co
                                           " must be one value or one { } block, got '" + text + "'",
                          SourceLocation{name, 1, s.tokens.back().line});
     Entry e = std::move(holder.entries_.front());
+    e.span = TextSpan{};  // offsets into the value text, not into a file
     if (e.isDict())
     {
+        forgetText(*e.dict, false);
         e.dict->parent_ = &scope;
         e.dict->rescope(join(scope.scope_, key));
     }
@@ -180,8 +182,11 @@ void DictionaryParser::keywordEntry(Dictionary& d, Source& s, bool sourceTop, in
     const LexToken& next = s.peek();
     Entry e;
     e.keyword = key.text;
+    e.span.file = s.file;
+    e.span.begin = key.offset;
     if (next.is('{'))
     {
+        e.span.valueBegin = next.offset;
         ++s.pos;
         auto child = std::make_shared<Dictionary>();
         child->scope_ = join(d.scope_, key.text);
@@ -189,6 +194,8 @@ void DictionaryParser::keywordEntry(Dictionary& d, Source& s, bool sourceTop, in
         child->parent_ = &d;
         const int last = parseEntries(*child, s, &next, depth + 1);
         child->where_ = SourceLocation{s.file, key.line, last};
+        e.span.valueEnd = e.span.end = s.tokens[s.pos - 1].endOffset;  // past the '}'
+        child->text_ = e.span;
         e.where = child->where_;
         e.dict = std::move(child);
     }
@@ -207,7 +214,10 @@ void DictionaryParser::keywordEntry(Dictionary& d, Source& s, bool sourceTop, in
             d.header_->parent_ = nullptr;
         }
         else
+        {
+            d.header_->text_ = e.dict->text_;
             for (auto& sub : e.dict->entries_) addEntry(*d.header_, std::move(sub));
+        }
         return;
     }
     addEntry(d, std::move(e));
@@ -220,6 +230,8 @@ void DictionaryParser::readValue(Dictionary& d, Source& s, Entry& e)
         throw FatalError("Syntax error", what, SourceLocation{s.file, e.where.firstLine, lastLine});
     };
     const std::string ofKey = " in the value of keyword " + inQuotes(e.keyword);
+    e.span.valueBegin = s.peek().offset;
+    std::size_t valueEnd = e.span.valueBegin;  // past the last value token read so far
     for (;;)
     {
         const LexToken& t = s.peek();
@@ -239,8 +251,11 @@ void DictionaryParser::readValue(Dictionary& d, Source& s, Entry& e)
             if (c == ';' && open.empty())
             {
                 e.where.lastLine = t.line;
+                e.span.valueEnd = valueEnd;
+                e.span.end = t.endOffset;
                 return;
             }
+            valueEnd = t.endOffset;
             if (c == '(' || c == '[' || c == '{') open.push_back(&t);
             else if (c == ')' || c == ']' || c == '}')
             {
@@ -262,8 +277,10 @@ void DictionaryParser::readValue(Dictionary& d, Source& s, Entry& e)
             e.tokens.push_back(t.token());
             continue;
         }
+        valueEnd = t.endOffset;
         if (t.kind == LexToken::Kind::eval)
         {
+            e.expanded = true;
             e.tokens.push_back(evaluate(d, t.text, here));
             continue;
         }
@@ -271,7 +288,9 @@ void DictionaryParser::readValue(Dictionary& d, Source& s, Entry& e)
         {
             if (s.peek().kind != LexToken::Kind::string)
                 fail("#eval expects { expression } or \"expression\"" + ofKey, t.line);
+            e.expanded = true;
             e.tokens.push_back(evaluate(d, s.peek().text, here));
+            valueEnd = s.peek().endOffset;
             ++s.pos;
             continue;
         }
@@ -279,6 +298,7 @@ void DictionaryParser::readValue(Dictionary& d, Source& s, Entry& e)
             fail("unknown directive '" + t.text + "'" + ofKey + " (only #eval is allowed in a value)", t.line);
         if (t.kind == LexToken::Kind::word && t.text[0] == '$')
         {
+            e.expanded = true;
             const Entry& v = variable(d, t.text, here);
             if (v.isDict())
             {
@@ -288,6 +308,8 @@ void DictionaryParser::readValue(Dictionary& d, Source& s, Entry& e)
                          t.line);
                 e.dict = copyInto(*v.dict, d, e.keyword, here);
                 e.where.lastLine = s.peek().line;
+                e.span.valueEnd = valueEnd;
+                e.span.end = s.peek().endOffset;
                 ++s.pos;
                 return;
             }
@@ -479,9 +501,21 @@ std::shared_ptr<Dictionary> DictionaryParser::copyInto(const Dictionary& source,
                                              std::to_string(maxNesting) + " levels",
                          where);
     auto copy = std::make_shared<Dictionary>(source);
+    forgetText(*copy, true);
     copy->parent_ = &parent;
     copy->rescope(join(parent.scope_, keyword));
     return copy;
+}
+
+void DictionaryParser::forgetText(Dictionary& d, bool copied)
+{
+    d.text_ = TextSpan{};
+    for (auto& e : d.entries_)
+    {
+        e.span = TextSpan{};
+        e.expanded = e.expanded || copied;
+        if (e.isDict()) forgetText(*e.dict, copied);
+    }
 }
 
 int DictionaryParser::nestingBelow(const Dictionary& d)
@@ -515,6 +549,7 @@ void DictionaryParser::addEntry(Dictionary& d, Entry e)
         if (old.keyword != e.keyword) continue;
         if (old.isDict() && e.isDict())
         {
+            if (e.dict->text_.known()) old.dict->text_ = e.dict->text_;  // new entries go in the last block
             for (auto& sub : e.dict->entries_)
             {
                 if (sub.isDict()) sub.dict->parent_ = old.dict.get();

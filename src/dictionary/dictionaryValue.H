@@ -33,6 +33,8 @@ std::string readListItems(const std::vector<Token>& tokens, std::vector<std::vec
 
 // "[0 1 -1 0 0 0 0]"
 std::string dimensionText(const Dimension& d);
+// A keyword as written: plain, or quoted if it would not read back as one word
+std::string keywordText(const std::string& keyword);
 // Tokens as OpenFOAM text: "(0 0 -9.81)", "3(1 2 3)", "\"a string\""
 std::string tokensText(const std::vector<Token>& tokens);
 }

@@ -1,14 +1,13 @@
 // OpenFOAM-formatted text of a dictionary; re-parses to the same content.
 #include "dictionary.H"
 #include "dictionaryLexer.H"
+#include "dictionaryTextEdit.H"
 #include "dictionaryValue.H"
 #include <cstdio>
 #include <fstream>
 #include <unistd.h>
 
 namespace sph
-{
-namespace
 {
 std::string keywordText(const std::string& k)
 {
@@ -19,6 +18,8 @@ std::string keywordText(const std::string& k)
     return tokensText({t});
 }
 
+namespace
+{
 void writeEntries(std::string& out, const Dictionary& d, int indent, bool blankAfterDicts)
 {
     const std::string pad(static_cast<std::size_t>(indent) * 4, ' ');
@@ -59,12 +60,14 @@ std::string Dictionary::valueText(const Entry& e)
     return out + "}";
 }
 
-void Dictionary::writeFile(const std::string& path) const
+void Dictionary::writeFile(const std::string& path) const { writeFileAtomically(path, toString()); }
+
+void writeFileAtomically(const std::string& path, const std::string& text)
 {
     const std::string temp = path + ".tmp" + std::to_string(getpid());
     {
         std::ofstream os(temp, std::ios::binary | std::ios::trunc);
-        os << toString();
+        os << text;
         os.close();
         if (!os)
         {

@@ -2,10 +2,27 @@
 //
 // Prints, queries and edits an OpenFOAM-syntax dictionary, like OpenFOAM's
 // foamDictionary. Printing modes write only dictionary text to stdout (no
-// banner) so scripts can use them; edits rewrite the file in place (through
-// a temporary file and a rename) and run with the usual banner.
+// banner) so scripts can use them; -expand prints the expanded form.
+// Edits run with the usual banner and change the file's text in place, as
+// foamDictionary does: only the edited entry's text changes; comments,
+// #include/#includeEtc lines, $variables, #eval and the layout stay as written.
+//   -set     replaces the value text of an entry written in the file (keyword,
+//            indentation and trailing comment kept); an entry defined in an
+//            included file or by a $variable copy gets an overriding entry
+//            appended at its scope (a note on stderr says so); an absent entry
+//            is added as "keyword value;" at the end of its scope, missing
+//            sub-dictionaries written as blocks.
+//   -add     as -set for an absent entry; an error if it exists.
+//   -remove  deletes the entry's lines; an error naming file:line if it is
+//            defined in another file.
+// The edited text is read again and must give the requested value with
+// everything else unchanged (entries using the edited one through $variables
+// or #eval may follow it, listed in a note); else the file is left untouched
+// and the exit code is 1. The file is replaced through a temporary file and a
+// rename.
 #include "appCommon/application.H"
 #include "dictionary/dictionary.H"
+#include "dictionary/dictionaryTextEdit.H"
 #include "sphCore/fatalError.H"
 #include <cstring>
 #include <iostream>
@@ -19,9 +36,11 @@ const sph::AppInfo info{
     "print, query and edit a dictionary file: sphDictionary <file> [options]",
     {{"entry", "a/b", "the entry to print or edit ('/' separates sub-dictionaries)"},
      {"value", "", "with -entry: print only the value text"},
-     {"set", "value", "with -entry: set the entry to value (added if absent), in place"},
-     {"add", "value", "with -entry: add a new entry (error if it exists), in place"},
-     {"remove", "", "with -entry: remove the entry, in place"},
+     {"set", "value", "with -entry: set the entry's value text in the file, keeping the rest as written "
+                      "(added at the end of its scope if absent; an override appended if it is defined in an "
+                      "included file)"},
+     {"add", "value", "with -entry: add a new entry at the end of its scope (error if it exists)"},
+     {"remove", "", "with -entry: delete the entry's text (error if it is defined in an included file)"},
      {"expand", "", "print the dictionary with #include, $variables and #eval expanded"},
      {"keywords", "", "list the keywords of -entry (or of the top level), one per line"}},
     {}};
@@ -58,17 +77,19 @@ void run(const sph::ArgList& args, const std::string& file)
     if ((edits || args.found("value")) && key.empty())
         throw FatalError("Bad command line", "-set, -add, -remove and -value need -entry <a/b>");
 
-    sph::Dictionary d = sph::Dictionary::readFile(path);
     if (edits)
     {
-        if (args.found("set")) d.set(key, args.get("set"));
-        else if (args.found("add")) d.add(key, args.get("add"));
-        else d.remove(key);
-        d.writeFile(path);
+        const std::string text = sph::readFileText(path);
+        const sph::TextEdit edit = args.found("set")   ? sph::setInText(path, text, key, args.get("set"))
+                                   : args.found("add") ? sph::addInText(path, text, key, args.get("add"))
+                                                       : sph::removeInText(path, text, key);
+        sph::writeFileAtomically(path, edit.text);
+        for (const auto& note : edit.notes) std::cerr << note << std::endl;
         std::cout << (args.found("set") ? "Set " : args.found("add") ? "Added " : "Removed ") << key << " in "
                   << path << std::endl;
         return;
     }
+    const sph::Dictionary d = sph::Dictionary::readFile(path);
     if (args.found("keywords"))
     {
         const sph::Dictionary* scope = &d;

@@ -1,6 +1,7 @@
 sph_add_gtest(dictionaryUnitTests
   SOURCES dictionaryTestSupport.cpp dictionaryParseTest.cpp dictionaryExpansionTest.cpp
           dictionaryLookupTest.cpp dictionarySyntaxErrorTest.cpp dictionaryEditTest.cpp
+          dictionaryTextEditTest.cpp
   LIBS sphDictionary
   LABELS unit)
 

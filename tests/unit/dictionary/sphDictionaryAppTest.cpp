@@ -1,5 +1,5 @@
-// The sphDictionary utility: printing, -value, -keywords, -expand, in-place
-// -set/-add/-remove, and exit code 1 with the error on stderr.
+// The sphDictionary utility: printing, -value, -keywords, -expand, -set/-add/
+// -remove editing the file's text in place, and exit code 1 with the error on stderr.
 #include "dictionaryTestSupport.H"
 #include <gtest/gtest.h>
 #include <cstdlib>
@@ -51,7 +51,7 @@ TEST(SphDictionaryApp, valueKeywordsAndExpand)
     EXPECT_EQ(r.out, "properties\n");
 }
 
-TEST(SphDictionaryApp, editsInPlaceKeepingTheHeader)
+TEST(SphDictionaryApp, editsTheTextInPlace)
 {
     TempDir dir;
     dir.write("constant/common", "dp 0.5;\n");
@@ -61,19 +61,58 @@ TEST(SphDictionaryApp, editsInPlaceKeepingTheHeader)
     EXPECT_TRUE(contains(r.out, "Set solid/E in constant/properties"));
     r = run(dir, "constant/properties -entry solid/nu -add 0.25");
     EXPECT_EQ(r.code, 0) << r.err;
-    r = run(dir, "constant/properties -entry dp -remove");
+    r = run(dir, "constant/properties -entry solid/h -remove");
     EXPECT_EQ(r.code, 0) << r.err;
-    const Dictionary d = Dictionary::readFile(f);
-    ASSERT_NE(d.header(), nullptr);
-    EXPECT_EQ(d.header()->getWord("object"), "properties");
-    EXPECT_EQ(d.keys(), (std::vector<std::string>{"solid"}));
-    EXPECT_EQ(d.subDict("solid").getScalar("E"), 2e9);
-    EXPECT_EQ(d.subDict("solid").getScalar("nu"), 0.25);
-    EXPECT_EQ(d.subDict("solid").getScalar("h"), 1);
+    EXPECT_EQ(r.err, "");
+    const std::string edited = "FoamFile\n{\n    object properties;\n}\n#include \"common\"\nsolid\n{\n    E 2e9;\n"
+                               "    nu 0.25;\n}\n";
+    EXPECT_EQ(readText(f), edited);
     r = run(dir, "constant/properties -entry solid/nu -add 0.3");
     EXPECT_EQ(r.code, 1);
     EXPECT_TRUE(contains(r.err, "Entry exists"));
-    EXPECT_EQ(Dictionary::readFile(f).subDict("solid").getScalar("nu"), 0.25);
+    // an edit that would not read back as asked leaves the file alone
+    r = run(dir, "constant/properties -entry solid/E -set '1 // one'");
+    EXPECT_EQ(r.code, 1);
+    EXPECT_TRUE(contains(r.err, "Edit check failed")) << r.err;
+    EXPECT_EQ(readText(f), edited);
+}
+
+TEST(SphDictionaryApp, includedEntriesAreOverriddenOrRefused)
+{
+    TempDir dir;
+    dir.write("constant/common", "dp 0.5;\n");
+    const std::string f = dir.write("constant/properties", caseFile);
+    Result r = run(dir, "constant/properties -entry dp -set 0.7");
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.err, "note: 'dp' is defined at constant/common:1; appended an overriding entry to "
+                     "constant/properties at line 11\n");
+    EXPECT_EQ(readText(f), std::string(caseFile) + "dp 0.7;\n");
+    EXPECT_EQ(readText(dir.path() + "/constant/common"), "dp 0.5;\n");
+    dir.write("constant/properties", caseFile);
+    r = run(dir, "constant/properties -entry dp -remove");
+    EXPECT_EQ(r.code, 1);
+    EXPECT_TRUE(contains(r.err, "cannot remove 'dp' from constant/properties: it is defined at constant/common:1"))
+        << r.err;
+    EXPECT_EQ(readText(f), caseFile);
+}
+
+TEST(SphDictionaryApp, setOnTheDamBreakBlockParticlesDictChangesOneLine)
+{
+    TempDir dir;
+    const std::string original = readText(SPH_SOURCE_DIR "/tutorials/damBreak3D/system/blockParticlesDict");
+    const std::string f = dir.write("system/blockParticlesDict", original);
+    const std::string before = run(dir, "system/blockParticlesDict -entry domain/max -value").out;
+    Result r = run(dir, "system/blockParticlesDict -entry dp -set 0.0014");
+    EXPECT_EQ(r.code, 0) << r.err;
+    std::string expected = original;
+    const std::size_t at = expected.find("dp      0.0029;");
+    ASSERT_NE(at, std::string::npos);
+    EXPECT_EQ(readText(f), expected.replace(at, 15, "dp      0.0014;"));
+    r = run(dir, "system/blockParticlesDict -expand");
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(contains(r.out, "dp              0.0014;"));
+    EXPECT_EQ(run(dir, "system/blockParticlesDict -keywords").out, "dp\ndomain\nfluid\nwalls\n");  // #remove works
+    EXPECT_EQ(run(dir, "system/blockParticlesDict -entry domain/max -value").out, before);  // #eval works
 }
 
 TEST(SphDictionaryApp, errorsExitWithCodeOne)
