@@ -22,4 +22,8 @@ namespace sph
 // (temporary + rename). FatalError if there is no time, or a state file lacks
 // a 3-component "position" field or cannot be read.
 void writeXdmfSeries(const std::string& caseDir, const std::string& fileName);
+
+// The entry file's name: "<name of the case folder>.xdmf" ("damBreak3D.xdmf"
+// for -case tutorials/damBreak3D, for "." inside it, and for "dir/").
+std::string xdmfFileName(const std::string& caseDir);
 }

@@ -143,4 +143,12 @@ void writeXdmfSeries(const std::string& caseDir, const std::string& fileName)
     }
     commitTempFile(tmp, path);
 }
+
+std::string xdmfFileName(const std::string& caseDir)
+{
+    std::filesystem::path p = std::filesystem::absolute(caseDir).lexically_normal();
+    if (p.filename().empty()) p = p.parent_path();  // "dir/" and "." end in a separator
+    const std::string n = p.filename().string();
+    return (n.empty() ? std::string("case") : n) + ".xdmf";
+}
 }

@@ -5,7 +5,10 @@
 #pragma once
 #include "solverSettings.H"
 #include "sphCore/particleFields.H"
+#include "sphCore/particleKind.H"
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +24,63 @@ struct StageTimings
     void clear() { names.clear(); seconds.clear(); }
 };
 
+// What the health check after every step found wrong with a particle, in the
+// order it is tested for each particle (the first failed test is reported).
+enum class FaultField : std::uint8_t
+{
+    position,      // a non-finite component
+    velocity,      // a non-finite component
+    speed,         // |v| above ParticleFault::speedLimit (a runaway)
+    density,       // non-finite
+    densityRange,  // a fluid density outside (densityLow, densityHigh)
+    pressure       // non-finite
+};
+inline const char* faultFieldName(FaultField f)
+{
+    switch (f)
+    {
+        case FaultField::position: return "position";
+        case FaultField::velocity: return "velocity";
+        case FaultField::speed: return "speed";
+        case FaultField::density: return "density";
+        case FaultField::densityRange: return "density";
+        case FaultField::pressure: return "pressure";
+    }
+    return "unknown";
+}
+
+// The first unhealthy particle of a state: the one with the lowest id (the
+// index when the state has no "id" field), so the report does not depend on
+// the backend or the order of the particles.
+struct ParticleFault
+{
+    FaultField field = FaultField::position;
+    std::int64_t id = -1;    // the "id" field (or the index when the state has none)
+    ParticleKind kind = ParticleKind::fluid;
+    std::int32_t body = -1;  // the "body" field, -1 when the state has none
+    Vec3T<double> position, velocity;
+    double density = 0, pressure = 0;
+    double speedLimit = 0;                  // |v| bound: 100 c0 of the fluid (infinite without one)
+    double densityLow = 0, densityHigh = 0;  // fluid density bounds: (0.5, 2) rho0
+};
+
+// Particles removed because they left the domain box, by ParticleKind.
+struct RemovedParticles
+{
+    std::size_t byKind[numParticleKinds] = {};
+    std::size_t total() const
+    {
+        std::size_t n = 0;
+        for (std::size_t k : byKind) n += k;
+        return n;
+    }
+    RemovedParticles& operator+=(const RemovedParticles& o)
+    {
+        for (int k = 0; k < numParticleKinds; ++k) byKind[k] += o.byKind[k];
+        return *this;
+    }
+};
+
 class ParticleEngine
 {
 public:
@@ -31,9 +91,20 @@ public:
     virtual std::size_t particleCount() const = 0;
     virtual std::size_t deviceBytes() const = 0;
 
-    // one step of the paper's Algorithm 1
+    // one step of the paper's Algorithm 1: first the particles outside the
+    // domain box are removed (they never reach the neighbour grid), then the
+    // state is advanced, then its health is checked (fault()). Health rule:
+    // every position, velocity, density and pressure is finite, |v| <= 100 c0
+    // and a fluid density lies in (0.5, 2) rho0 (c0, rho0 of the fluid material;
+    // the bounds are not applied without one). Box: the blockParticlesDict
+    // domain, closed, widened by 1e-3 dp.
     virtual void step(double deltaT) = 0;
-    // largest particle speed (a small device reduction)
+    // the first unhealthy particle of the current state, if any (after a step
+    // this is the result of the step's check: no extra device work)
+    virtual std::optional<ParticleFault> fault() = 0;
+    // particles removed for leaving the domain since the last call
+    virtual RemovedParticles takeRemoved() = 0;
+    // largest particle speed (from the same fused reduction as fault())
     virtual double maxSpeed() = 0;
     // copy the whole state to the host (for output)
     virtual void download(ParticleFields& host) = 0;

@@ -60,18 +60,6 @@ constexpr double progressInterval = 2.0;
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-std::string caseName(const std::string& caseDir)
-{
-    return std::filesystem::absolute(caseDir).lexically_normal().filename().string();
-}
-
-std::string xdmfName(const std::string& caseDir)
-{
-    std::string n = caseName(caseDir);
-    if (n.empty() || n == ".") n = "case";
-    return n + ".xdmf";
-}
-
 // the time folder the run starts from
 std::pair<double, std::string> startingTime(const TimeControl& tc, const std::string& caseDir)
 {
@@ -147,8 +135,16 @@ private:
     std::deque<std::string> names_;
 };
 
-void writeTime(ParticleEngine& engine, const std::string& caseDir, const TimeControl& tc, double t, long index,
-               double dt, const TimeAnchor* anchor, WrittenTimes& written)
+// The time on disk that a failed run can restart from.
+struct GoodState
+{
+    std::string name;
+    long index;
+};
+
+// returns the name of the time written
+std::string writeTime(ParticleEngine& engine, const std::string& caseDir, const TimeControl& tc, double t,
+                      long index, double dt, const TimeAnchor* anchor, WrittenTimes& written)
 {
     ParticleFields host;
     engine.download(host);
@@ -169,8 +165,65 @@ void writeTime(ParticleEngine& engine, const std::string& caseDir, const TimeCon
     std::filesystem::create_directories(caseDir + "/" + name);
     writeState(stateFilePath(caseDir, name), host, meta);
     written.add(name);
-    writeXdmfSeries(caseDir, xdmfName(caseDir));
+    writeXdmfSeries(caseDir, xdmfFileName(caseDir));
     std::printf("    writing time %s (%zu particles)\n", name.c_str(), host.count());
+    std::fflush(stdout);
+    return name;
+}
+
+std::string vectorText(const Vec3T<double>& v)
+{
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "(%.6g %.6g %.6g)", v.x, v.y, v.z);
+    return buf;
+}
+
+// "particle id 7 (fluid, body 0) has a non-finite velocity (nan 0 1) at position (...)"
+std::string faultText(const ParticleFault& f)
+{
+    char buf[512];
+    const std::string v = vectorText(f.velocity);
+    switch (f.field)
+    {
+        case FaultField::position: std::snprintf(buf, sizeof buf, "a non-finite position"); break;
+        case FaultField::velocity: std::snprintf(buf, sizeof buf, "a non-finite velocity %s", v.c_str()); break;
+        case FaultField::speed:
+            std::snprintf(buf, sizeof buf, "a runaway speed: velocity %s, |v| = %.6g m/s above the limit %.6g m/s "
+                          "(100 c0 of the fluid)", v.c_str(), norm(f.velocity), f.speedLimit);
+            break;
+        case FaultField::density: std::snprintf(buf, sizeof buf, "a non-finite density %g", f.density); break;
+        case FaultField::densityRange:
+            std::snprintf(buf, sizeof buf, "a density %.6g kg/m^3 outside (%g, %g) (0.5 to 2 rho0 of the fluid)",
+                          f.density, f.densityLow, f.densityHigh);
+            break;
+        case FaultField::pressure: std::snprintf(buf, sizeof buf, "a non-finite pressure %g", f.pressure); break;
+    }
+    std::string body = f.body >= 0 ? ", body " + std::to_string(f.body) : std::string();
+    return "particle id " + std::to_string(f.id) + " (" + particleKindName(f.kind) + body + ") has " + buf +
+           " [field " + faultFieldName(f.field) + "] at position " + vectorText(f.position);
+}
+
+// The health check failed after a step: stop without writing the bad state.
+[[noreturn]] void stopUnhealthy(const ParticleFault& f, long index, double t, const std::string& caseDir,
+                                const GoodState& good)
+{
+    char when[128];
+    std::snprintf(when, sizeof when, " after step %ld (t = %.9g)", index, t);
+    throw FatalError("Unstable solution",
+                     faultText(f) + when + ". This state was not written; the last good state is time " + good.name +
+                         " (step " + std::to_string(good.index) + ", " + stateFilePath(caseDir, good.name) +
+                         "), the last time written. Reduce deltaT or maxCo, or check c0 and the initial "
+                         "conditions, then restart from it.");
+}
+
+void printRemoved(const RemovedParticles& now, std::size_t total)
+{
+    std::string kinds;
+    for (int k = 0; k < numParticleKinds; ++k)
+        if (now.byKind[k])
+            kinds += std::string(kinds.empty() ? "" : ", ") + particleKindName(ParticleKind(k)) + " " +
+                     std::to_string(now.byKind[k]);
+    std::printf("    removed %zu particles that left the domain (total %zu; %s)\n", now.total(), total, kinds.c_str());
     std::fflush(stdout);
 }
 
@@ -237,6 +290,8 @@ void runBenchmark(ParticleEngine& engine, double dt, long steps)
     const double wall = secondsSince(t0);
     engine.enableTimings(true);
     for (long k = 0; k < std::min<long>(steps, 20); ++k) engine.step(dt);
+    if (const auto f = engine.fault())
+        throw FatalError("Unstable solution", faultText(*f) + " during the benchmark steps");
     const StageTimings& st = engine.timings();
     double total = 0;
     for (double s : st.seconds) total += s;
@@ -272,6 +327,8 @@ void runSolver(const SolverOptions& options)
                                               fieldName::tag});
     std::printf("Reading time %s: %zu particles\n", startName.c_str(), initial.count());
     auto engine = makeEngine(options.device, settings, initial);
+    if (const auto f = engine->fault())
+        throw FatalError("Unhealthy initial state", faultText(*f) + " in " + stateFilePath(caseDir, startName));
     std::printf("Backend : %s (%s)\n", engine->backend().c_str(), engine->description().c_str());
     std::printf("Device memory: %.1f MiB (%.1f bytes/particle)\n\n", engine->deviceBytes() / 1048576.0,
                 double(engine->deviceBytes()) / double(std::max<std::size_t>(initial.count(), 1)));
@@ -304,6 +361,9 @@ void runSolver(const SolverOptions& options)
     auto lastPrint = wall0;
     long stepsSincePrint = 0;
     bool writtenNow = true;
+    GoodState good{startName, index};
+    RemovedParticles removedSincePrint;
+    std::size_t removedTotal = 0;
     std::printf("Starting time loop at t = %g (step %ld), endTime = %g, deltaT = %g\n\n", t, index, tc.endTime, dt);
     std::fflush(stdout);
     while (!stopSignal && running())
@@ -317,10 +377,18 @@ void runSolver(const SolverOptions& options)
         ++index;
         t = fixedStep ? anchor.time + double(index - anchor.index) * dt : t + dt;
         ++stepsSincePrint;
+        const RemovedParticles removed = engine->takeRemoved();
+        removedSincePrint += removed;
+        removedTotal += removed.total();
+        if (const auto f = engine->fault())
+        {
+            if (removedSincePrint.total()) printRemoved(removedSincePrint, removedTotal);
+            stopUnhealthy(*f, index, t, caseDir, good);
+        }
         writtenNow = false;
         if (schedule.due(t, index, dt))
         {
-            writeTime(*engine, caseDir, tc, t, index, dt, fixedStep, written);
+            good = {writeTime(*engine, caseDir, tc, t, index, dt, fixedStep, written), index};
             writtenNow = true;
         }
         const double sincePrint = secondsSince(lastPrint);
@@ -329,6 +397,8 @@ void runSolver(const SolverOptions& options)
             const double perStep = sincePrint / double(stepsSincePrint);
             const double stepsLeft = (tc.endTime - t) / dt;
             printProgress(t, index, dt, perStep, engine->particleCount(), stepsLeft * perStep);
+            if (removedSincePrint.total()) printRemoved(removedSincePrint, removedTotal);
+            removedSincePrint = RemovedParticles{};
             lastPrint = Clock::now();
             stepsSincePrint = 0;
         }

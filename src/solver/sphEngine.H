@@ -9,6 +9,7 @@
 #include "sphCore/neighbourGrid.H"
 #include "sphCore/particleKind.H"
 #include <chrono>
+#include <limits>
 
 namespace sph
 {
@@ -89,15 +90,95 @@ struct AdvanceHalfStep
     }
 };
 
-struct SpeedSquared
+// false for NaN and +-inf (IEEE: v - v is 0 exactly for every finite v)
+SPH_HD SPH_INLINE bool finite(real v) { return v - v == real(0); }
+
+// The domain box of the case (closed), where particles may be.
+struct DomainBox
 {
-    const real *vx, *vy, *vz;
-    SPH_HD real operator()(std::size_t i) const { return vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]; }
+    real loX, loY, loZ, hiX, hiY, hiZ;
+    SPH_HD bool contains(real x, real y, real z) const
+    {
+        return x >= loX && x <= hiX && y >= loY && y <= hiY && z >= loZ && z <= hiZ;
+    }
 };
 
-struct MaxOf
+// What the health reduction gives for a set of particles: the smallest fault
+// key (id << 3 | FaultField; noFault when healthy), the largest |v|^2, and the
+// count of particles outside the domain by kind.
+struct HealthSummary
 {
-    SPH_HD real operator()(real a, real b) const { return a > b ? a : b; }
+    static constexpr std::uint64_t noFault = ~std::uint64_t(0);
+    std::uint64_t fault = noFault;
+    real speed2 = 0;
+    std::uint32_t outside[numParticleKinds] = {};
+};
+
+struct CombineHealth
+{
+    SPH_HD HealthSummary operator()(const HealthSummary& a, const HealthSummary& b) const
+    {
+        HealthSummary r;
+        r.fault = a.fault < b.fault ? a.fault : b.fault;
+        r.speed2 = a.speed2 > b.speed2 ? a.speed2 : b.speed2;
+        for (int k = 0; k < numParticleKinds; ++k) r.outside[k] = a.outside[k] + b.outside[k];
+        return r;
+    }
+};
+
+// One particle's part of the health check after a step (the rule is
+// ParticleEngine::step's): the first failed test in FaultField order.
+struct CheckHealth
+{
+    const real *x, *y, *z, *vx, *vy, *vz, *rho, *p;
+    const std::int8_t* kind;
+    const std::int64_t* id;  // nullptr: the index names the particle
+    DomainBox box;
+    real speed2Limit, rhoLow, rhoHigh;
+    SPH_HD HealthSummary operator()(std::size_t i) const
+    {
+        HealthSummary s;
+        const real v2 = vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i];
+        s.speed2 = v2;
+        const int k = kind[i];
+        if (k >= 0 && k < numParticleKinds && !box.contains(x[i], y[i], z[i])) s.outside[k] = 1;
+        FaultField f;
+        if (!finite(x[i]) || !finite(y[i]) || !finite(z[i])) f = FaultField::position;
+        else if (!finite(vx[i]) || !finite(vy[i]) || !finite(vz[i])) f = FaultField::velocity;
+        else if (!(v2 <= speed2Limit)) f = FaultField::speed;
+        else if (!finite(rho[i])) f = FaultField::density;
+        else if (k == int(ParticleKind::fluid) && !(rho[i] > rhoLow && rho[i] < rhoHigh)) f = FaultField::densityRange;
+        else if (!finite(p[i])) f = FaultField::pressure;
+        else return s;
+        const std::uint64_t who = id ? std::uint64_t(id[i]) : std::uint64_t(i);
+        s.fault = (who << 3) | std::uint64_t(f);
+        return s;
+    }
+};
+
+// keep[i] = 1 for a particle inside the domain box
+struct MarkInside
+{
+    const real *x, *y, *z;
+    DomainBox box;
+    std::uint32_t* keep;
+    SPH_HD void operator()(std::size_t i) const { keep[i] = box.contains(x[i], y[i], z[i]) ? 1u : 0u; }
+};
+
+// the smallest index of a particle with the given id
+struct IndexOfId
+{
+    const std::int64_t* id;
+    std::int64_t wanted;
+    SPH_HD std::uint64_t operator()(std::size_t i) const
+    {
+        return id[i] == wanted ? std::uint64_t(i) : HealthSummary::noFault;
+    }
+};
+
+struct MinOf
+{
+    SPH_HD std::uint64_t operator()(std::uint64_t a, std::uint64_t b) const { return a < b ? a : b; }
 };
 }
 
@@ -112,16 +193,15 @@ public:
                 real(settings.supportRadius()))
     {
         fields_.upload(initial);
-        const std::size_t n = fields_.count();
-        for (auto* a : {&start_, &velocityStart_}) a->resize(3 * n);
-        densityStart_.resize(n);
-        acceleration_.resize(3 * n);
-        densityRate_.resize(n);
-        if (settings.fluidModel == FluidModel::weaklyCompressible && settings.viscous)
-        {
-            viscousStress_.resize(6 * n);
-            noSlipVelocity_.resize(3 * n);
-        }
+        resizeWorkArrays();
+        const double margin = 1e-3 * settings.dp;
+        box_ = {real(settings.domainMin.x - margin), real(settings.domainMin.y - margin),
+                real(settings.domainMin.z - margin), real(settings.domainMax.x + margin),
+                real(settings.domainMax.y + margin), real(settings.domainMax.z + margin)};
+        const double inf = std::numeric_limits<double>::infinity();
+        speedLimit_ = settings.fluidMaterial >= 0 ? 100 * settings.fluid().c0 : inf;
+        densityLow_ = settings.fluidMaterial >= 0 ? 0.5 * settings.fluid().rho0 : -inf;
+        densityHigh_ = settings.fluidMaterial >= 0 ? 2 * settings.fluid().rho0 : inf;
     }
 
     std::string backend() const override { return Exec::name; }
@@ -132,12 +212,13 @@ public:
         return fields_.deviceBytes() + grid_.deviceBytes() + start_.bytes() + velocityStart_.bytes() +
                densityStart_.bytes() + acceleration_.bytes() + densityRate_.bytes() + viscousStress_.bytes() +
                noSlipVelocity_.bytes() + cellHasFluid_.bytes() + isFluid_.bytes() + nearWall_.bytes() +
-               offsets_.bytes() + fluidList_.bytes() + nearWallList_.bytes();
+               offsets_.bytes() + fluidList_.bytes() + nearWallList_.bytes() + keep_.bytes();
     }
 
     void step(double deltaT) override
     {
         using namespace engineDetail;
+        removeParticlesOutsideDomain();
         const std::size_t n = fields_.count();
         timed("neighbourSearch", [&] {
             const CellIndex* order = grid_.build(fields_.template get<real>(fieldName::position, 0),
@@ -165,14 +246,28 @@ public:
                 Exec::forEach(n, fluidPasses::FluidEos{sv, TaitEos(real(water.rho0), real(water.c0))});
             });
         }
+        checked_ = false;
+        timed("healthCheck", [&] { checkHealth(); });
+    }
+
+    std::optional<ParticleFault> fault() override
+    {
+        if (!checked_) checkHealth();
+        if (health_.fault == engineDetail::HealthSummary::noFault) return std::nullopt;
+        return describeFault(health_.fault);
+    }
+
+    RemovedParticles takeRemoved() override
+    {
+        const RemovedParticles r = removed_;
+        removed_ = RemovedParticles{};
+        return r;
     }
 
     double maxSpeed() override
     {
-        using namespace engineDetail;
-        const MotionView m = motion();
-        const real v2 = Exec::transformReduce(fields_.count(), SpeedSquared{m.vx, m.vy, m.vz}, real(0), MaxOf{});
-        return std::sqrt(double(v2));
+        if (!checked_) checkHealth();
+        return std::sqrt(double(health_.speed2));
     }
 
     void download(ParticleFields& host) override { fields_.download(host); }
@@ -181,6 +276,87 @@ public:
     const StageTimings& timings() const override { return timings_; }
 
 private:
+    // the work arrays of the step, sized for the current particle count
+    void resizeWorkArrays()
+    {
+        const std::size_t n = fields_.count();
+        for (auto* a : {&start_, &velocityStart_}) a->resize(3 * n);
+        densityStart_.resize(n);
+        acceleration_.resize(3 * n);
+        densityRate_.resize(n);
+        if (settings_.fluidModel == FluidModel::weaklyCompressible && settings_.viscous)
+        {
+            viscousStress_.resize(6 * n);
+            noSlipVelocity_.resize(3 * n);
+        }
+    }
+
+    // The fused health reduction over the current state (one pass, one small
+    // result to the host): fault key, largest |v|^2, particles outside the box.
+    void checkHealth()
+    {
+        const engineDetail::MotionView m = motion();
+        const engineDetail::CheckHealth check{
+            m.x, m.y, m.z, m.vx, m.vy, m.vz, m.rho, fields_.template get<real>(fieldName::pressure), m.kind,
+            fields_.has(fieldName::id) ? fields_.template get<std::int64_t>(fieldName::id) : nullptr, box_,
+            real(speedLimit_ * speedLimit_), real(densityLow_), real(densityHigh_)};
+        health_ = Exec::transformReduce(fields_.count(), check, engineDetail::HealthSummary{},
+                                        engineDetail::CombineHealth{});
+        checked_ = true;
+    }
+
+    // Start of a step: the particles outside the domain box (counted by the
+    // last health check) are dropped from every field, so the neighbour grid
+    // never sees them.
+    void removeParticlesOutsideDomain()
+    {
+        if (!checked_) checkHealth();
+        RemovedParticles now;
+        for (int k = 0; k < numParticleKinds; ++k) now.byKind[k] = health_.outside[k];
+        if (now.total() == 0) return;
+        timed("removeParticles", [&] {
+            const engineDetail::MotionView m = motion();
+            keep_.resize(fields_.count());
+            Exec::forEach(fields_.count(), engineDetail::MarkInside{m.x, m.y, m.z, box_, keep_.data()});
+            fields_.compact(keep_.data());
+            resizeWorkArrays();
+        });
+        removed_ += now;
+        checked_ = false;
+    }
+
+    template <class T> T valueAt(const T* p, std::size_t i) const
+    {
+        T v{};
+        Exec::toHost(&v, p + i, 1);
+        return v;
+    }
+
+    // the host description of the particle a fault key names
+    ParticleFault describeFault(std::uint64_t key)
+    {
+        using namespace engineDetail;
+        ParticleFault f;
+        f.field = FaultField(key & 7);
+        f.id = std::int64_t(key >> 3);
+        std::size_t i = std::size_t(f.id);
+        if (fields_.has(fieldName::id))
+            i = std::size_t(Exec::transformReduce(fields_.count(),
+                                                  IndexOfId{fields_.template get<std::int64_t>(fieldName::id), f.id},
+                                                  HealthSummary::noFault, MinOf{}));
+        const MotionView m = motion();
+        f.kind = ParticleKind(valueAt(m.kind, i));
+        if (fields_.has(fieldName::body)) f.body = valueAt(fields_.template get<std::int32_t>(fieldName::body), i);
+        f.position = Vec3T<double>(valueAt(m.x, i), valueAt(m.y, i), valueAt(m.z, i));
+        f.velocity = Vec3T<double>(valueAt(m.vx, i), valueAt(m.vy, i), valueAt(m.vz, i));
+        f.density = valueAt(m.rho, i);
+        f.pressure = valueAt(fields_.template get<real>(fieldName::pressure), i);
+        f.speedLimit = speedLimit_;
+        f.densityLow = densityLow_;
+        f.densityHigh = densityHigh_;
+        return f;
+    }
+
     engineDetail::MotionView motion()
     {
         const char* pos = fieldName::position;
@@ -336,6 +512,13 @@ private:
     DeviceArray<std::uint8_t, Exec> cellHasFluid_;
     DeviceArray<CellIndex, Exec> isFluid_, nearWall_, offsets_, fluidList_, nearWallList_;
     std::size_t fluidCount_ = 0, nearWallCount_ = 0;
+    // health check and removal (ParticleEngine::step's rule)
+    engineDetail::DomainBox box_{};
+    double speedLimit_ = 0, densityLow_ = 0, densityHigh_ = 0;
+    engineDetail::HealthSummary health_;
+    bool checked_ = false;  // health_ describes the current state
+    DeviceArray<std::uint32_t, Exec> keep_;
+    RemovedParticles removed_;
     bool timing_ = false;
     StageTimings timings_;
 };

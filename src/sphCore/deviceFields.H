@@ -1,7 +1,8 @@
 // Device mirror of a ParticleFields set: one backend buffer per named field,
 // same component-major layout. Physics kernels take typed pointers from it;
-// reorder() applies the neighbour grid's permutation to every field, so a
-// field added by any physics module follows the particles automatically.
+// reorder() applies the neighbour grid's permutation to every field and
+// compact() drops particles from every field, so a field added by any physics
+// module follows the particles automatically.
 #pragma once
 #include "deviceArray.H"
 #include "hostDevice.H"
@@ -15,18 +16,31 @@ namespace sph
 {
 namespace fieldsDetail
 {
+// dst particle i = src particle order[i], for every component (src holds
+// nSrc particles, dst nDst)
 template <class T>
 struct GatherComponents
 {
     const T* src;
     T* dst;
     const std::uint32_t* order;
-    std::size_t n;
+    std::size_t nSrc, nDst;
     int components;
     SPH_HD void operator()(std::size_t i) const
     {
         const std::size_t from = order[i];
-        for (int k = 0; k < components; ++k) dst[k * n + i] = src[k * n + from];
+        for (int k = 0; k < components; ++k) dst[k * nDst + i] = src[k * nSrc + from];
+    }
+};
+
+// order[offset[i]] = i for the kept particles (offset: exclusive scan of keep)
+struct KeptOrder
+{
+    const std::uint32_t *keep, *offset;
+    std::uint32_t* order;
+    SPH_HD void operator()(std::size_t i) const
+    {
+        if (keep[i]) order[offset[i]] = std::uint32_t(i);
     }
 };
 }
@@ -103,6 +117,47 @@ public:
         }
     }
 
+    // Keeps the particles with keep[i] == 1 (each keep[i] is 0 or 1; a device
+    // array of count() flags), in their order, in every field; returns the new
+    // count. Stream compaction: an exclusive scan of keep gives each kept
+    // particle its new index, then every field is gathered into the shorter order.
+    std::size_t compact(const std::uint32_t* keep)
+    {
+        const std::size_t n = count_;
+        if (n == 0) return 0;
+        DeviceArray<std::uint32_t, Exec> offset(n);
+        Exec::exclusiveScan(keep, offset.data(), n);
+        std::uint32_t last[2];
+        Exec::toHost(&last[0], offset.data() + n - 1, 1);
+        Exec::toHost(&last[1], keep + n - 1, 1);
+        const std::size_t kept = std::size_t(last[0]) + std::size_t(last[1]);
+        if (kept == n) return n;
+        DeviceArray<std::uint32_t, Exec> order(kept);
+        Exec::forEach(n, fieldsDetail::KeptOrder{keep, offset.data(), order.data()});
+        select(order.data(), kept);
+        return kept;
+    }
+
+    // Keeps the particles order[0..kept) (new particle k is old order[k]) in
+    // every field: a gather into shorter buffers.
+    void select(const std::uint32_t* order, std::size_t kept)
+    {
+        for (Buffer& b : buffers_)
+        {
+            const std::size_t typeSize = fieldTypeSize(b.type);
+            DeviceArray<unsigned char, Exec> shorter(kept * std::size_t(b.components) * typeSize);
+            switch (typeSize)
+            {
+                case 1: gatherInto<std::int8_t>(b, order, shorter, kept); break;
+                case 4: gatherInto<std::int32_t>(b, order, shorter, kept); break;
+                case 8: gatherInto<std::int64_t>(b, order, shorter, kept); break;
+            }
+            std::swap(b.data, shorter);
+        }
+        count_ = kept;
+        scratch_.clear();  // the spare buffers of reorder() had the old sizes
+    }
+
     std::size_t deviceBytes() const
     {
         std::size_t s = 0;
@@ -146,10 +201,16 @@ private:
         const std::size_t bytes = b.data.size();
         DeviceArray<unsigned char, Exec>& spare = scratch_[bytes];
         spare.resize(bytes);
-        Exec::forEach(count_, fieldsDetail::GatherComponents<T>{reinterpret_cast<const T*>(b.data.data()),
-                                                               reinterpret_cast<T*>(spare.data()), order,
-                                                               count_, b.components});
+        gatherInto<T>(b, order, spare, count_);
         std::swap(b.data, spare);
+    }
+    template <class T>
+    void gatherInto(const Buffer& b, const std::uint32_t* order, DeviceArray<unsigned char, Exec>& dst,
+                    std::size_t kept) const
+    {
+        Exec::forEach(kept, fieldsDetail::GatherComponents<T>{reinterpret_cast<const T*>(b.data.data()),
+                                                             reinterpret_cast<T*>(dst.data()), order, count_,
+                                                             kept, b.components});
     }
 
     std::size_t count_ = 0;

@@ -17,3 +17,9 @@ sph_add_gtest(applicationTests
   LIBS sphAppTestSupport
   LABELS regression
   TIMEOUT 120)
+
+sph_add_gtest(stabilityTests
+  SOURCES stabilityTest.cpp
+  LIBS sphAppTestSupport sphSolver
+  LABELS regression
+  TIMEOUT 120)

@@ -50,7 +50,9 @@ class CaseCopy
 {
 public:
     // source: a directory; the copy is named <name>
-    CaseCopy(const std::filesystem::path& source, const std::string& name);
+    enum class Copy { everything, inputsOnly };
+    // inputsOnly: system/ and constant/ alone (a tutorial folder may hold a user's run output)
+    CaseCopy(const std::filesystem::path& source, const std::string& name, Copy what = Copy::everything);
     ~CaseCopy();
     CaseCopy(const CaseCopy&) = delete;
     CaseCopy& operator=(const CaseCopy&) = delete;

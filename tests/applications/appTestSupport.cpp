@@ -113,7 +113,7 @@ AppResult BackgroundApp::wait(double timeoutSeconds)
 
 fs::path testCase(const std::string& name) { return fs::path(SPH_APP_TEST_CASES) / name; }
 
-CaseCopy::CaseCopy(const fs::path& source, const std::string& name)
+CaseCopy::CaseCopy(const fs::path& source, const std::string& name, Copy what)
 {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     root_ = fs::temp_directory_path() /
@@ -121,7 +121,14 @@ CaseCopy::CaseCopy(const fs::path& source, const std::string& name)
     fs::remove_all(root_);
     fs::create_directories(root_);
     dir_ = root_ / name;
-    fs::copy(source, dir_, fs::copy_options::recursive);
+    if (what == Copy::everything)
+    {
+        fs::copy(source, dir_, fs::copy_options::recursive);
+        return;
+    }
+    fs::create_directories(dir_);
+    for (const char* input : {"system", "constant"})
+        if (fs::exists(source / input)) fs::copy(source / input, dir_ / input, fs::copy_options::recursive);
 }
 
 CaseCopy::~CaseCopy()

@@ -20,6 +20,8 @@ void expectCleanStop(int sig, const std::string& signalName)
     // a run that would go on for hours, writing nothing on its own
     c.set("system/controlDict", "endTime", "1e6");
     c.set("system/controlDict", "writeInterval", "1e5");
+    // no gravity: the particles stay in the domain (they would fall out and be removed)
+    c.set("constant/physicalProperties", "gravity", "(0 0 0)");
     ASSERT_EQ(c.blockParticles().exitCode, 0);
     BackgroundApp run = c.startSphFsiFoam();
     ASSERT_TRUE(run.waitForOutput("Time = ", 20)) << "no progress line";

@@ -34,6 +34,9 @@ def parse_arguments():
     p.add_argument("--expect-arrays", default="", help="comma-separated point arrays that must exist")
     p.add_argument("--expect-times", type=int, help="number of time steps of the series")
     p.add_argument("--time", choices=["latest", "first"], default="latest")
+    p.add_argument("--kinds", default="",
+                   help="comma-separated particle kinds to draw (fluid,wall,solid); the others are drawn as "
+                        "faint grey points (default: all kinds coloured)")
     return p.parse_args()
 
 
@@ -77,7 +80,25 @@ def render(reader, args, t):
         view.UseColorPaletteForBackground = 0
     except AttributeError:
         pass
-    display = ps.Show(reader, view)
+    source = reader
+    if args.kinds:
+        codes = {"fluid": 0, "wall": 1, "solid": 2}
+        kinds = [k for k in args.kinds.split(",") if k]
+        bad = [k for k in kinds if k not in codes]
+        if bad:
+            fail("unknown kinds %s (valid: fluid, wall, solid)" % bad)
+        context = ps.Show(reader, view)
+        context.SetRepresentationType("Points")
+        ps.ColorBy(context, None)
+        context.AmbientColor = context.DiffuseColor = [0.75, 0.75, 0.75]
+        context.Opacity = 0.15
+        lo, hi = min(codes[k] for k in kinds), max(codes[k] for k in kinds)
+        source = ps.Threshold(Input=reader, Scalars=["POINTS", "kind"])
+        try:
+            source.LowerThreshold, source.UpperThreshold = lo - 0.5, hi + 0.5
+        except AttributeError:
+            source.ThresholdRange = [lo - 0.5, hi + 0.5]
+    display = ps.Show(source, view)
     display.SetRepresentationType("Points")
     display.RenderPointsAsSpheres = 1
     points = max(1, reader.GetDataInformation().GetNumberOfPoints())

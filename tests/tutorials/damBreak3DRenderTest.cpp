@@ -23,7 +23,7 @@ TEST(DamBreak3D, initialStateOpensAndRendersInParaView)
         << "pvbatch or xvfb-run was not found when configuring (pvbatch='" << pvbatch << "', xvfb-run='" << xvfbRun
         << "'): install paraview, python3-paraview and xvfb, then re-run cmake";
 
-    CaseCopy c(fs::path(SPH_TUTORIALS_DIR) / "damBreak3D", "damBreak3D");
+    CaseCopy c(fs::path(SPH_TUTORIALS_DIR) / "damBreak3D", "damBreak3D", CaseCopy::Copy::inputsOnly);
     const AppResult r = c.blockParticles();
     ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
     std::smatch m;

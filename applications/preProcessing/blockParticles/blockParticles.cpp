@@ -54,12 +54,6 @@ StateMetadata initialMetadata(const GeneratedCase& g)
     return meta;
 }
 
-std::string xdmfFileName(const std::string& caseDir)
-{
-    std::string n = std::filesystem::absolute(caseDir).lexically_normal().filename().string();
-    return (n.empty() || n == "." ? std::string("case") : n) + ".xdmf";
-}
-
 void run(const ArgList& args)
 {
     const std::string& caseDir = args.caseDir();

@@ -93,3 +93,18 @@ TEST(XdmfSeries, stateWithoutPositionOrCaseWithoutTimesIsAnError)
     EXPECT_FALSE(fs::exists(dir / "case.xdmf"));
     EXPECT_FALSE(fs::exists(dir / "case.xdmf.tmp"));
 }
+
+TEST(XdmfSeries, entryFileIsNamedAfterTheCaseFolder)
+{
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / "sphXdmfName" / "damBreak3D";
+    fs::create_directories(dir);
+    EXPECT_EQ(xdmfFileName(dir.string()), "damBreak3D.xdmf");
+    EXPECT_EQ(xdmfFileName(dir.string() + "/"), "damBreak3D.xdmf");
+    EXPECT_EQ(xdmfFileName((dir / ".").string()), "damBreak3D.xdmf");
+    const fs::path here = fs::current_path();
+    fs::current_path(dir);
+    EXPECT_EQ(xdmfFileName("."), "damBreak3D.xdmf");
+    fs::current_path(here);
+    fs::remove_all(dir.parent_path());
+}
