@@ -8,6 +8,7 @@
 //   - a single particle and a scene without fluid run
 //   - the stream compaction of the device fields keeps the order and every field
 #include "appTestSupport.H"
+#include "../unit/sphCore/compactionCheck.H"
 #include "caseIO/stateFile.H"
 #include "caseIO/timeDirectories.H"
 #include "solver/particleEngine.H"
@@ -230,73 +231,7 @@ TEST(DomainRemoval, allParticlesMayLeave)
 
 // ---- the compaction of DeviceFields (CPU backend) ---------------------------
 
-// every field type, scalars and vectors; value of (particle i, component k)
-// is unique, so a wrong gather shows
-ParticleFields randomFields(std::size_t n, std::mt19937& rng)
-{
-    ParticleFields f(n);
-    std::uniform_real_distribution<double> u(-1, 1);
-    real* p = f.add<real>(fieldName::position, 3);
-    double* d6 = f.add<double>("stress", 6);
-    std::int8_t* kind = f.add<std::int8_t>(fieldName::kind);
-    std::int32_t* tag = f.add<std::int32_t>("tagPair", 2);
-    std::int64_t* id = f.add<std::int64_t>(fieldName::id);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        for (int k = 0; k < 3; ++k) p[k * n + i] = real(u(rng));
-        for (int k = 0; k < 6; ++k) d6[k * n + i] = double(i) + 0.1 * k + 1e-3 * u(rng);
-        kind[i] = std::int8_t(i % 3);
-        for (int k = 0; k < 2; ++k) tag[k * n + i] = std::int32_t(10 * i + k);
-        id[i] = std::int64_t(1000 + i);
-    }
-    return f;
-}
 
-// compacts on the device and checks against the particles kept, in order
-void expectCompaction(const ParticleFields& host, const std::vector<std::uint32_t>& keep)
-{
-    DeviceFields<HostExec> dev;
-    dev.upload(host);
-    DeviceArray<std::uint32_t, HostExec> flags;
-    flags.upload(keep);
-    std::vector<std::size_t> kept;
-    for (std::size_t i = 0; i < keep.size(); ++i)
-        if (keep[i]) kept.push_back(i);
-    ASSERT_EQ(dev.compact(flags.data()), kept.size());
-    EXPECT_EQ(dev.count(), kept.size());
-    ParticleFields out;
-    dev.download(out);
-    ASSERT_EQ(out.count(), kept.size());
-    ASSERT_EQ(out.fields().size(), host.fields().size());
-    for (const FieldArray& f : host.fields())
-    {
-        const FieldArray& o = out.field(f.name);
-        ASSERT_EQ(o.type, f.type);
-        ASSERT_EQ(o.components, f.components);
-        const std::size_t es = fieldTypeSize(f.type), n = host.count(), m = kept.size();
-        std::size_t wrong = 0;
-        for (int c = 0; c < f.components; ++c)
-            for (std::size_t k = 0; k < m; ++k)
-                wrong += std::memcmp(&o.bytes[(c * m + k) * es], &f.bytes[(c * n + kept[k]) * es], es) != 0;
-        EXPECT_EQ(wrong, 0u) << f.name;
-    }
-    // the same as the host-side compaction
-    ParticleFields reference = host;
-    reference.compact(std::vector<char>(keep.begin(), keep.end()));
-    EXPECT_TRUE(out.identical(reference));
-    // the compacted fields sort and compact again (buffers of the new size)
-    if (!kept.empty())
-    {
-        DeviceArray<std::uint32_t, HostExec> order;
-        std::vector<std::uint32_t> reversed(kept.size());
-        for (std::size_t k = 0; k < kept.size(); ++k) reversed[k] = std::uint32_t(kept.size() - 1 - k);
-        order.upload(reversed);
-        dev.reorder(order.data());
-        ParticleFields again;
-        dev.download(again);
-        EXPECT_EQ(again.get<std::int64_t>(fieldName::id)[0], std::int64_t(1000 + kept.back()));
-    }
-}
 
 TEST(Compaction, randomKeepFlagsKeepOrderAndEveryField)
 {
@@ -305,11 +240,11 @@ TEST(Compaction, randomKeepFlagsKeepOrderAndEveryField)
         for (double p : {0.0, 0.1, 0.5, 0.97, 1.0})
         {
             SCOPED_TRACE("n = " + std::to_string(n) + ", keep probability " + std::to_string(p));
-            const ParticleFields host = randomFields(n, rng);
+            const ParticleFields host = test::randomFields(n, rng);
             std::bernoulli_distribution b(p);
             std::vector<std::uint32_t> keep(n);
             for (auto& k : keep) k = b(rng) ? 1u : 0u;
-            expectCompaction(host, keep);
+            test::expectCompaction<HostExec>(host, keep);
         }
 }
 
@@ -317,7 +252,7 @@ TEST(Compaction, emptyFieldsStayEmpty)
 {
     DeviceFields<HostExec> dev;
     std::mt19937 rng(1);
-    dev.upload(randomFields(0, rng));
+    dev.upload(test::randomFields(0, rng));
     EXPECT_EQ(dev.compact(nullptr), 0u);
     EXPECT_EQ(dev.count(), 0u);
 }

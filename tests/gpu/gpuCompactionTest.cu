@@ -5,6 +5,7 @@
 #include "solver/particleEngine.H"
 #include "sphCore/cudaExec.cuh"
 #include "sphCore/deviceFields.H"
+#include "../unit/sphCore/compactionCheck.H"
 #include <gtest/gtest.h>
 #include <cstring>
 #include <limits>
@@ -14,50 +15,7 @@ using namespace sph;
 
 namespace
 {
-ParticleFields randomFields(std::size_t n, std::mt19937& rng)
-{
-    ParticleFields f(n);
-    std::uniform_real_distribution<double> u(-1, 1);
-    real* p = f.add<real>(fieldName::position, 3);
-    double* d6 = f.add<double>("stress", 6);
-    std::int8_t* kind = f.add<std::int8_t>(fieldName::kind);
-    std::int32_t* pair = f.add<std::int32_t>("tagPair", 2);
-    std::int64_t* id = f.add<std::int64_t>(fieldName::id);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        for (int k = 0; k < 3; ++k) p[k * n + i] = real(u(rng));
-        for (int k = 0; k < 6; ++k) d6[k * n + i] = double(i) + 0.1 * k + 1e-3 * u(rng);
-        kind[i] = std::int8_t(i % 3);
-        for (int k = 0; k < 2; ++k) pair[k * n + i] = std::int32_t(10 * i + k);
-        id[i] = std::int64_t(1000 + i);
-    }
-    return f;
-}
 
-void expectGpuCompaction(const ParticleFields& host, const std::vector<std::uint32_t>& keep)
-{
-    DeviceFields<CudaExec> dev;
-    dev.upload(host);
-    DeviceArray<std::uint32_t, CudaExec> flags;
-    flags.upload(keep);
-    std::vector<std::size_t> kept;
-    for (std::size_t i = 0; i < keep.size(); ++i)
-        if (keep[i]) kept.push_back(i);
-    ASSERT_EQ(dev.compact(flags.data()), kept.size());
-    ParticleFields out;
-    dev.download(out);
-    ASSERT_EQ(out.count(), kept.size());
-    for (const FieldArray& f : host.fields())
-    {
-        const FieldArray& o = out.field(f.name);
-        const std::size_t es = fieldTypeSize(f.type), n = host.count(), m = kept.size();
-        std::size_t wrong = 0;
-        for (int c = 0; c < f.components; ++c)
-            for (std::size_t k = 0; k < m; ++k)
-                wrong += std::memcmp(&o.bytes[(c * m + k) * es], &f.bytes[(c * n + kept[k]) * es], es) != 0;
-        EXPECT_EQ(wrong, 0u) << f.name;
-    }
-}
 
 // fluid particles on a grid in [0, 1]^3, ids reversed; some outside the box
 ParticleFields boxScene(std::size_t n)
@@ -110,11 +68,11 @@ TEST(GpuCompaction, randomKeepFlagsKeepOrderAndEveryField)
         for (double p : {0.0, 0.5, 0.97, 1.0})
         {
             SCOPED_TRACE("n = " + std::to_string(n) + ", keep probability " + std::to_string(p));
-            const ParticleFields host = randomFields(n, rng);
+            const ParticleFields host = test::randomFields(n, rng);
             std::bernoulli_distribution b(p);
             std::vector<std::uint32_t> keep(n);
             for (auto& k : keep) k = b(rng) ? 1u : 0u;
-            expectGpuCompaction(host, keep);
+            test::expectCompaction<CudaExec>(host, keep);
         }
 }
 
