@@ -7,6 +7,7 @@
 //     counted by kind and reported, and the run goes on (also when none is left)
 //   - a single particle and a scene without fluid run
 //   - the stream compaction of the device fields keeps the order and every field
+#include "../unit/sphCore/coreParticleFields.H"
 #include "appTestSupport.H"
 #include "../unit/sphCore/compactionCheck.H"
 #include "caseIO/stateFile.H"
@@ -33,16 +34,12 @@ namespace
 // and id orders differ), at rest, rho = rho0 = 1000
 ParticleFields lineOfParticles(std::size_t n)
 {
-    ParticleFields f(n);
-    real* p = f.add<real>(fieldName::position, 3);
-    f.add<real>(fieldName::velocity, 3);
-    real* rho = f.add<real>(fieldName::density);
-    f.add<real>(fieldName::pressure);
-    real* m = f.add<real>(fieldName::mass);
-    f.add<std::int8_t>(fieldName::kind);
-    f.add<std::int32_t>(fieldName::tag);
-    std::int32_t* body = f.add<std::int32_t>(fieldName::body);
-    std::int64_t* id = f.add<std::int64_t>(fieldName::id);
+    ParticleFields f = coreParticleFields(n);
+    real* p = f.get<real>(fieldName::position);
+    real* rho = f.get<real>(fieldName::density);
+    real* m = f.get<real>(fieldName::mass);
+    std::int32_t* body = f.get<std::int32_t>(fieldName::body);
+    std::int64_t* id = f.get<std::int64_t>(fieldName::id);
     for (std::size_t i = 0; i < n; ++i)
     {
         p[i] = real(0.05 + 0.9 * double(i) / double(n));

@@ -2,6 +2,7 @@
 // domain removal on the CUDA backend (the CPU bodies are in
 // tests/applications/stabilityTest.cpp): kept order and every field, and the
 // same fault and removal counts as the CPU engine.
+#include "../unit/sphCore/coreParticleFields.H"
 #include "solver/particleEngine.H"
 #include "sphCore/cudaExec.cuh"
 #include "sphCore/deviceFields.H"
@@ -15,20 +16,15 @@ using namespace sph;
 
 namespace
 {
-
-
 // fluid particles on a grid in [0, 1]^3, ids reversed; some outside the box
 ParticleFields boxScene(std::size_t n)
 {
-    ParticleFields f(n);
-    real* p = f.add<real>(fieldName::position, 3);
-    f.add<real>(fieldName::velocity, 3);
-    real* rho = f.add<real>(fieldName::density);
-    f.add<real>(fieldName::pressure);
-    real* m = f.add<real>(fieldName::mass);
-    std::int8_t* kind = f.add<std::int8_t>(fieldName::kind);
-    f.add<std::int32_t>(fieldName::tag);
-    std::int64_t* id = f.add<std::int64_t>(fieldName::id);
+    ParticleFields f = test::coreParticleFields(n);
+    real* p = f.get<real>(fieldName::position);
+    real* rho = f.get<real>(fieldName::density);
+    real* m = f.get<real>(fieldName::mass);
+    std::int8_t* kind = f.get<std::int8_t>(fieldName::kind);
+    std::int64_t* id = f.get<std::int64_t>(fieldName::id);
     for (std::size_t i = 0; i < n; ++i)
     {
         p[i] = real(0.05 + 0.9 * double(i % 10) / 10);

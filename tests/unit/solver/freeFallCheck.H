@@ -2,6 +2,7 @@
 // trajectory x(t) = x0 + v0 t + g t^2/2 (Algorithm 1 integrates a constant
 // acceleration exactly). Written once; run by the CPU and the GPU tests.
 #pragma once
+#include "../sphCore/coreParticleFields.H"
 #include "solver/particleEngine.H"
 #include "sphCore/particleKind.H"
 #include <cmath>
@@ -19,15 +20,13 @@ struct FreeFallResult
 inline ParticleFields freeFallParticles(std::size_t nFluid, std::size_t nWall)
 {
     const std::size_t n = nFluid + nWall;
-    ParticleFields f(n);
-    real* p = f.add<real>(fieldName::position, 3);
-    real* v = f.add<real>(fieldName::velocity, 3);
-    real* rho = f.add<real>(fieldName::density);
-    f.add<real>(fieldName::pressure);
-    real* m = f.add<real>(fieldName::mass);
-    std::int8_t* kind = f.add<std::int8_t>(fieldName::kind);
-    f.add<std::int32_t>(fieldName::tag);
-    std::int64_t* id = f.add<std::int64_t>(fieldName::id);
+    ParticleFields f = coreParticleFields(n);
+    real* p = f.get<real>(fieldName::position);
+    real* v = f.get<real>(fieldName::velocity);
+    real* rho = f.get<real>(fieldName::density);
+    real* m = f.get<real>(fieldName::mass);
+    std::int8_t* kind = f.get<std::int8_t>(fieldName::kind);
+    std::int64_t* id = f.get<std::int64_t>(fieldName::id);
     for (std::size_t i = 0; i < n; ++i)
     {
         const bool fluid = i < nFluid;
