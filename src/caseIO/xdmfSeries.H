@@ -3,11 +3,12 @@
 // "position" field and whose attributes are all fields, referenced in the
 // HDF5 state files by relative path (e.g. 0.05/particles.h5:/fields/pressure),
 // so the case directory can be moved or copied as a whole.
-// Attribute types: 1 component Scalar, 3 Vector, 6 Tensor6, 9 Tensor, any
-// other count Matrix; int8/int32/int64 fields keep their integer types
+// Attribute types: 1 component Scalar, 3 Vector, 9 Tensor, any other count
+// (6 included) Matrix; int8/int32/int64 fields keep their integer types
 // (ParaView: vtkCharArray, vtkIntArray, vtkLongArray).
-// A 6-component field must hold a symmetric tensor in XDMF's Tensor6 order
-// xx, xy, xz, yy, yz, zz; ParaView expands it to 9 components.
+// A 6-component field holds a symmetric tensor in VTK's order xx yy zz xy yz
+// xz and is written as a Matrix: ParaView 5.11's XDMF Reader drops a Tensor6
+// attribute and every attribute after it (seen with the solid's stresses).
 // ParaView 5.11: open it with the "XDMF Reader" (Python: XDMFReader, the
 // legacy Xdmf2 reader), as tests/paraview/renderState.py does. It turns the
 // Polyvertex topology into one vertex cell per particle, so the particles

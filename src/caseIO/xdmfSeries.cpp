@@ -52,7 +52,9 @@ const char* attributeType(int components)
     {
         case 1: return "Scalar";
         case 3: return "Vector";
-        case 6: return "Tensor6";
+        // 6 components (symmetric tensors, stored xx yy zz xy yz xz like VTK's
+        // symmetric tensors): "Tensor6" makes ParaView 5.11's XDMF Reader drop
+        // the array and every later one, "Matrix" gives a 6-component array
         case 9: return "Tensor";
         default: return "Matrix";
     }

@@ -1,10 +1,12 @@
 // Pseudo-spring network of the solid (paper section 3.3), built once from the
 // reference configuration on the host and kept as CSR arrays: the springs of
-// particle i are s in [offsets[i], offsets[i+1]), to partner[s], with rest
-// length restLength[s] and interaction level state[s] (f_ij: 1 intact,
-// 0 broken). Every spring is stored twice (i->j and j->i) with identical rest
-// lengths. The springs are also the neighbour set of the solid's corrected
-// gradient and conservation sums (eqs. 20-22).
+// particle i are s in [offsets[i], offsets[i+1]), to partner[s]. Every spring
+// is stored twice (i->j and j->i). The springs are also the neighbour set of
+// the solid's corrected gradient and conservation sums (eqs. 20-22).
+// Interaction levels f_ij live with the particles, as a bit mask of broken
+// springs per particle (bit k: the k-th spring of its range), so a particle has
+// at most maxSpringsPerParticle springs; rest lengths are |X_i - X_j| of the
+// reference positions, recomputed where needed (fracture/breakSprings.H).
 //
 // Spring radius. The paper connects i to "particles that can connect to i
 // directly without intersecting others". On the simple-cubic lattice of
@@ -33,13 +35,12 @@
 namespace sph
 {
 inline constexpr double defaultSpringRadiusFactor = 1.8;  // spring radius / dp, see above
+inline constexpr int maxSpringsPerParticle = 32;          // bits of the int32 broken-spring mask
 
 struct PseudoSpringNetwork
 {
     std::vector<std::int32_t> offsets;  // n + 1
     std::vector<std::int32_t> partner;  // particle index of the other end
-    std::vector<real> restLength;       // r0_ij = |X_i - X_j| in the reference configuration
-    std::vector<std::uint8_t> state;    // f_ij
 
     std::size_t particleCount() const { return offsets.empty() ? 0 : offsets.size() - 1; }
     std::size_t springCount() const { return partner.size(); }
@@ -115,53 +116,15 @@ inline PseudoSpringNetwork buildPseudoSpringNetwork(std::size_t n, const real* x
                     }
             std::sort(mine.begin(), mine.end());
         }
-        for (std::int32_t j : mine)
-        {
-            const real ex = x[i] - x[j], ey = y[i] - y[j], ez = z[i] - z[j];
-            net.partner.push_back(j);
-            net.restLength.push_back(std::sqrt(ex * ex + ey * ey + ez * ez));
-        }
+        if (mine.size() > std::size_t(maxSpringsPerParticle))
+            throw FatalError("Too many pseudo-springs",
+                             "particle " + std::to_string(i) + " has " + std::to_string(mine.size()) +
+                                 " partners within the spring radius " + std::to_string(radius) + " m; at most " +
+                                 std::to_string(maxSpringsPerParticle) + " are supported (reduce springRadius)");
+        net.partner.insert(net.partner.end(), mine.begin(), mine.end());
         if (net.partner.size() >= std::size_t(INT32_MAX))
             throw FatalError("Too many pseudo-springs", "more than 2^31 springs; the CSR offsets are int32");
         net.offsets[i + 1] = std::int32_t(net.partner.size());
-    }
-    net.state.assign(net.partner.size(), std::uint8_t(1));
-    return net;
-}
-
-// The network after the particles were permuted: new particle k is old
-// particle order[k] (the convention of the neighbour grid's reorder). Springs
-// keep their rest lengths and states; partners of each particle are sorted.
-inline PseudoSpringNetwork reorderedPseudoSpringNetwork(const PseudoSpringNetwork& old,
-                                                        const std::vector<std::uint32_t>& order)
-{
-    const std::size_t n = old.particleCount();
-    if (order.size() != n)
-        throw FatalError("Bad particle order", "the permutation has " + std::to_string(order.size()) +
-                                                   " entries, the spring network " + std::to_string(n) + " particles");
-    std::vector<std::int32_t> newIndex(n, -1);
-    for (std::size_t k = 0; k < n; ++k)
-    {
-        if (order[k] >= n || newIndex[order[k]] != -1)
-            throw FatalError("Bad particle order", "entry " + std::to_string(k) + " is not part of a permutation");
-        newIndex[order[k]] = std::int32_t(k);
-    }
-    PseudoSpringNetwork net;
-    net.offsets.assign(n + 1, 0);
-    std::vector<std::pair<std::int32_t, std::int32_t>> mine;  // (new partner, old spring)
-    for (std::size_t k = 0; k < n; ++k)
-    {
-        const std::uint32_t i = order[k];
-        mine.clear();
-        for (std::int32_t s = old.offsets[i]; s < old.offsets[i + 1]; ++s) mine.emplace_back(newIndex[old.partner[s]], s);
-        std::sort(mine.begin(), mine.end());
-        for (const auto& [j, s] : mine)
-        {
-            net.partner.push_back(j);
-            net.restLength.push_back(old.restLength[s]);
-            net.state.push_back(old.state[s]);
-        }
-        net.offsets[k + 1] = std::int32_t(net.partner.size());
     }
     return net;
 }

@@ -20,13 +20,20 @@ struct SpringFailure
     }
 };
 
-// D_i = broken springs / springs of particle i, over its CSR range [begin, end);
-// 0 for a particle without springs (nothing to break)
-SPH_HD SPH_INLINE real damage(const std::uint8_t* state, std::int32_t begin, std::int32_t end)
+// number of set bits
+SPH_HD SPH_INLINE int bitCount(std::uint32_t v)
 {
-    if (end <= begin) return real(0);
-    std::int32_t broken = 0;
-    for (std::int32_t s = begin; s < end; ++s) broken += state[s] == 0 ? 1 : 0;
-    return real(broken) / real(end - begin);
+#ifdef __CUDA_ARCH__
+    return __popc(v);
+#else
+    return __builtin_popcount(v);
+#endif
+}
+
+// D_i = broken springs / springs of particle i, from its broken-spring mask
+// (springNetworkView.H); 0 for a particle without springs (nothing to break)
+SPH_HD SPH_INLINE real damageOfMask(std::uint32_t brokenMask, int springs)
+{
+    return springs > 0 ? real(bitCount(brokenMask)) / real(springs) : real(0);
 }
 }

@@ -6,6 +6,7 @@
 // Bodies are the named fluid blocks, wall blocks and solid blocks, numbered in
 // that order (all fluids, then all walls, then all solids, each in file order).
 #pragma once
+#include "initialVelocity.H"
 #include "latticeBox.H"
 #include "sphCore/fatalError.H"
 #include <array>
@@ -73,6 +74,7 @@ struct SolidBlockSpec
     std::string material;        // a solid material
     std::vector<ZoneSpec> clamped;
     std::vector<TractionZoneSpec> traction;
+    InitialVelocity initialVelocity;   // at rest when atRest()
     SourceLocation where, materialWhere;
 };
 

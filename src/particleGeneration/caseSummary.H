@@ -29,19 +29,22 @@ struct DeviceMemoryEstimate
 
 DeviceMemoryEstimate estimateDeviceMemory(const GeneratedCase& g);
 
-// fluid/timeStepLimits.H evaluated for the initial state (|v|max = 0). cMax is the
+// fluid/timeStepLimits.H evaluated for the initial state (|v|max: the largest
+// initial speed of the solids' initialVelocity, 0 without one). cMax is the
 // largest of the fluid sound speeds c0 and the solids' P-wave speeds
 // sqrt(E (1-nu) / ((1+nu)(1-2nu) rho)) of the materials in use; the viscous
 // limit is the smallest over the fluids in use.
 struct StableTimeStep
 {
     double cMax = 0;
+    double maxSpeed = 0;  // |v|max of the initial state [m/s]
     double acoustic = 0, viscous = 0, bodyForce = 0;
     double limit() const;  // the smallest of the three
 };
 
 StableTimeStep stableTimeStep(const BlockParticlesSpec& spec, const GeneratedCase& g);
 
-// Tables of particles per kind and per body (with removed counts), voids, probes, warnings
+// Tables of particles per kind and per body (with removed counts, traction zones
+// and initial velocities), voids, probes, warnings
 std::string particleTables(const GeneratedCase& g);
 }

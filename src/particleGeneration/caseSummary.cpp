@@ -27,6 +27,7 @@ StableTimeStep stableTimeStep(const BlockParticlesSpec& spec, const GeneratedCas
     s.viscous = INFINITY;
     for (const BodyInfo& b : g.bodies)
     {
+        s.maxSpeed = std::max(s.maxSpeed, b.maxInitialSpeed);
         const MaterialSpec& m = spec.materials[b.material];
         if (m.type == MaterialType::fluid)
         {
@@ -36,7 +37,7 @@ StableTimeStep stableTimeStep(const BlockParticlesSpec& spec, const GeneratedCas
         else if (m.E > 0)
             s.cMax = std::max(s.cMax, std::sqrt(m.E * (1 - m.nu) / ((1 + m.nu) * (1 - 2 * m.nu) * m.rho0)));
     }
-    s.acoustic = s.cMax > 0 ? Limits::compute(g.h, s.cMax, 0, 0, 1, 0).acoustic : INFINITY;
+    s.acoustic = s.cMax > 0 ? Limits::compute(g.h, s.cMax, s.maxSpeed, 0, 1, 0).acoustic : INFINITY;
     s.bodyForce = Limits::compute(g.h, 1, 0, 0, 1, norm(spec.gravity)).bodyForce;
     return s;
 }
@@ -78,6 +79,9 @@ std::string particleTables(const GeneratedCase& g)
         for (const TractionZoneInfo& t : i.traction)
             line(out, "          traction zone %-12s %8zu particles, stress (%g %g %g) Pa, rampTime %g s",
                  t.name.c_str(), t.particles, t.stress[0], t.stress[1], t.stress[2], t.rampTime);
+        if (!i.initialVelocity.empty())
+            line(out, "          initial velocity %s; max |v| %g m/s (clamped particles at rest)",
+                 i.initialVelocity.c_str(), i.maxInitialSpeed);
     }
     if (!g.voids.empty())
     {

@@ -7,12 +7,14 @@
 // Two overlapping solids are an error. Particles outside the domain (faces
 // included in the domain) are removed and counted per body.
 //
-// Fields: position, velocity (zero), density, pressure, mass = rho0 dp^3, kind,
+// Fields: position, velocity, density, pressure, mass = rho0 dp^3, kind,
 // body, material, tag (tagClamped, tagTraction, tagProbe), id = 0..N-1 in
 // generation order (bodies in order, each lattice x fastest, then y, then z),
 // plus tractionStress when any traction zone exists. Fluid starts hydrostatic:
 // p = rho0 |g| depth below its block's upper face (along gravity), rho from the
-// inverse Tait equation; walls and solids start at rho0, p = 0.
+// inverse Tait equation; walls and solids start at rho0, p = 0. Velocities are
+// zero except in a solid block with an initialVelocity (initialVelocity.H),
+// whose particles take it at their positions, its clamped ones excepted.
 // A probe tags the particle of its body nearest to its position (the first in
 // generation order on a tie).
 //

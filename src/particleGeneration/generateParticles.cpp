@@ -244,7 +244,7 @@ GeneratedCase generateParticles(const BlockParticlesSpec& spec)
     ParticleFields& pf = out.particles;
     pf.resize(n);
     real* pos = pf.add<real>(fieldName::position, 3);
-    pf.add<real>(fieldName::velocity, 3);
+    real* vel = pf.add<real>(fieldName::velocity, 3);
     real* rho = pf.add<real>(fieldName::density);
     real* pres = pf.add<real>(fieldName::pressure);
     real* mass = pf.add<real>(fieldName::mass);
@@ -284,7 +284,7 @@ GeneratedCase generateParticles(const BlockParticlesSpec& spec)
     }
     bodyStart.push_back(n);
 
-    // ---- clamped and traction zones of solids -------------------------------
+    // ---- clamped and traction zones, initial velocity of solids --------------
     for (std::size_t s = 0; s < spec.solids.size(); ++s)
     {
         const SolidBlockSpec& solid = spec.solids[s];
@@ -319,6 +319,18 @@ GeneratedCase generateParticles(const BlockParticlesSpec& spec)
                 ++info.particles;
             }
             body.info.traction.push_back(info);
+        }
+        if (!solid.initialVelocity.atRest())
+        {
+            body.info.initialVelocity = solid.initialVelocity.description;
+            for (std::size_t j = 0; j < body.sites.size(); ++j)
+            {
+                const std::size_t at = i0 + j;
+                if (tag[at] & tagClamped) continue;
+                const Point v = solid.initialVelocity.at(body.sites[j]);
+                for (int k = 0; k < 3; ++k) vel[k * n + at] = real(v[k]);
+                body.info.maxInitialSpeed = std::fmax(body.info.maxInitialSpeed, norm(v));
+            }
         }
     }
 

@@ -11,9 +11,7 @@
 
 namespace sph
 {
-// Extra field present only when some solid has a traction zone: the prescribed
-// stress vector (real x3) on traction particles, zero elsewhere.
-inline constexpr const char* tractionStressFieldName = "tractionStress";
+inline constexpr const char* tractionStressFieldName = fieldName::tractionStress;
 
 struct TractionZoneInfo
 {
@@ -32,6 +30,8 @@ struct BodyInfo
     std::size_t removedOutsideDomain = 0;
     std::size_t clamped = 0;            // solids: particles tagged tagClamped
     std::vector<TractionZoneInfo> traction;
+    std::string initialVelocity;        // solids: the model's description ("" at rest)
+    double maxInitialSpeed = 0;         // largest |v| of the body's initial velocity [m/s]
 };
 
 struct ProbeInfo

@@ -13,7 +13,8 @@
 //             // material (a fluid) default: that of the first fluid block
 //   solids  { gate { min (..); max (..); material rubber;
 //                    clamped { min (..); max (..); }        // or clamped { a { min; max; } b {..} }
-//                    traction { top { min (..); max (..); stress (0 1e6 0); rampTime 0; } } } }
+//                    traction { top { min (..); max (..); stress (0 1e6 0); rampTime 0; } }
+//                    initialVelocity { type uniform; value (0 0 0.1); } } }   // readInitialVelocity.H
 //   voids   { notch { min (..); max (..); } }
 //   probes  { tip { position (x y z); body gate; } }
 // Every sub-dictionary is optional except domain. Unknown keywords are errors

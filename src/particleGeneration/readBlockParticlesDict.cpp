@@ -1,4 +1,5 @@
 #include "readBlockParticlesDict.H"
+#include "readInitialVelocity.H"
 #include "dictionary/dictionary.H"
 #include <filesystem>
 
@@ -105,7 +106,7 @@ BlockParticlesSpec readBlockParticlesDict(const std::string& caseDir)
         spec.walls.push_back(w);
     });
     forEachBlock(top, "solids", [&](const std::string& name, const Dictionary& d) {
-        d.checkKeywords({"min", "max", "material", "clamped", "traction"});
+        d.checkKeywords({"min", "max", "material", "clamped", "traction", "initialVelocity"});
         SolidBlockSpec s;
         s.name = name;
         s.box = readBox(d);
@@ -125,6 +126,7 @@ BlockParticlesSpec readBlockParticlesDict(const std::string& caseDir)
             s.traction.push_back(TractionZoneSpec{z, readBox(zd), zd.getVector("stress", &dimPressure),
                                                   zd.getScalarOr("rampTime", 0, &dimTime), zd.where()});
         });
+        if (d.found("initialVelocity")) s.initialVelocity = readInitialVelocity(d.subDict("initialVelocity"));
         spec.solids.push_back(s);
     });
     forEachBlock(top, "voids", [&](const std::string& name, const Dictionary& d) {

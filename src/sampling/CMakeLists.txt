@@ -1,9 +1,10 @@
 # Post-processing of the written states: time selection (-time, -latestTime),
 # samplers selected by type (front, particle, body, point), reference data,
-# error metrics, gnuplot plots, and the fracture summary of crackSample.
+# error metrics, gnuplot plots, and the fracture summary and crack-tip
+# analysis (crackTips: tips, branches, tip speed) of crackSample.
 find_program(SPH_GNUPLOT_EXECUTABLE gnuplot)
 if(NOT SPH_GNUPLOT_EXECUTABLE)
-  message(STATUS "sphFsiFoam: gnuplot not found; probeHistory -plot will stop with an error")
+  message(STATUS "sphFsiFoam: gnuplot not found; probeHistory -plot and crackSample -plot will stop with an error")
   set(SPH_GNUPLOT_EXECUTABLE "")
 endif()
 
@@ -25,6 +26,7 @@ add_library(sphSampling STATIC
   gnuplotPlot.cpp
   probeHistory.cpp
   fractureSummary.cpp
+  crackTips.cpp
   crackSample.cpp)
 target_link_libraries(sphSampling PUBLIC sphCaseIO sphDictionary)
 target_compile_definitions(sphSampling PRIVATE SPH_GNUPLOT_EXECUTABLE="${SPH_GNUPLOT_EXECUTABLE}")

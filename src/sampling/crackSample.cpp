@@ -1,11 +1,14 @@
 #include "crackSample.H"
+#include "caseBodies.H"
 #include "caseIO/stateFile.H"
 #include "caseIO/timeDirectories.H"
 #include "dictionary/dictionary.H"
+#include "gnuplotPlot.H"
 #include "samplerOutput.H"
 #include "stateFieldAccess.H"
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -17,8 +20,121 @@ namespace
 bool hasFractureFields(const StateInfo& info)
 {
     for (const FieldInfo& f : info.fields)
-        if (f.name == damageFieldName || f.name == brokenSpringsFieldName) return true;
+        if (f.name == damageFieldName || f.name == brokenSpringMaskFieldName) return true;
     return false;
+}
+
+std::string number(double v)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.9g", v);
+    return buf;
+}
+
+std::string optionalText(const std::optional<double>& v) { return v ? number(*v) : std::string("none"); }
+
+// the crack settings for one state: body resolved (a solid one) and dp
+CrackTipSettings settingsFor(const SampledState& state, const Dictionary& crack, CrackTipSettings s)
+{
+    if (!s.bodyName.empty())
+    {
+        s.body = bodyIndex(state, crack, "body");
+        const CaseBody b = caseBodies(state)[std::size_t(s.body)];
+        if (b.kind != "solid")
+            crack.fail("body", "body '" + b.name + "' is a " + b.kind + " body; the crack analysis needs a solid one");
+    }
+    if (!(s.dp > 0)) s.dp = numericAttribute(state, "dp");
+    return s;
+}
+
+void logCrack(const CrackHistoryEntry& e, std::ostream& log)
+{
+    const CrackTipState& c = e.state;
+    char buf[256];
+    if (!c.hasTip())
+    {
+        log << "    crack: no tip (" << c.damagedAhead << " damaged particles ahead of the origin)"
+            << (c.initiated ? ", initiated" : "") << "\n";
+        return;
+    }
+    const auto& x = c.leadingTip().position;
+    std::snprintf(buf, sizeof buf, "    crack: %d branch%s, %zu tip%s, length %.6g, leading tip (%.6g %.6g %.6g)",
+                  c.branches, c.branches == 1 ? "" : "es", c.tips.size(), c.tips.size() == 1 ? "" : "s",
+                  c.crackLength(), x[0], x[1], x[2]);
+    log << buf;
+    if (e.hasSpeed) log << ", tip speed " << number(e.tipSpeed);
+    log << "\n";
+}
+
+std::string dataText(const CrackSampleReport& report, double threshold)
+{
+    std::ostringstream os;
+    os << "# crackSample: fracture of the solid particles; damaged: D > " << threshold
+       << "; brokenSprings -1: the state has no " << brokenSpringMaskFieldName << " field\n";
+    if (report.crackAnalysed)
+        os << "# crack tips (crackTips.H): leading tip; nan: no tip (tipSpeed: no tip here or at the previous time)\n";
+    os << "# Time            solidParticles   damaged          damagedFraction  maxDamage        meanDamage       brokenSprings";
+    if (report.crackAnalysed)
+        os << "    branches         crackLength      tipX             tipY             tipZ             tipSpeed";
+    os << "\n";
+    for (std::size_t k = 0; k < report.rows.size(); ++k)
+    {
+        const CrackSampleRow& r = report.rows[k];
+        char buf[512];
+        std::snprintf(buf, sizeof buf, "%-16.9g %-16zu %-16zu %-16.9g %-16.9g %-16.9g %-16lld", r.time,
+                      r.summary.solidParticles, r.summary.damagedParticles, r.summary.damagedFraction,
+                      r.summary.maxDamage, r.summary.meanDamage,
+                      r.summary.hasBrokenSpringMask ? r.summary.brokenSprings : -1LL);
+        os << buf;
+        if (report.crackAnalysed)
+        {
+            const CrackHistoryEntry& e = report.crack.entries()[k];
+            const bool tip = e.state.hasTip();
+            const auto x = tip ? e.state.leadingTip().position : std::array<double, 3>{};
+            std::snprintf(buf, sizeof buf, " %-16d %-16.9g %-16s %-16s %-16s %s", e.state.branches,
+                          e.state.crackLength(), tip ? number(x[0]).c_str() : "nan",
+                          tip ? number(x[1]).c_str() : "nan", tip ? number(x[2]).c_str() : "nan",
+                          e.hasSpeed ? number(e.tipSpeed).c_str() : "nan");
+            os << buf;
+        }
+        os << "\n";
+    }
+    return os.str();
+}
+
+std::string summaryText(const CrackSampleReport& r)
+{
+    const CrackHistory& h = r.crack;
+    std::string s = "# crackSample: crack-tip analysis (crackTips.H); times in s, lengths in m, speeds in m/s\n";
+    s += "initiationTime   " + optionalText(h.initiationTime()) + "\n";
+    s += "branchingTime    " + optionalText(h.branchingTime()) + "\n";
+    s += "maxTipSpeed      " + optionalText(h.maxTipSpeed()) + "\n";
+    s += "maxTipSpeedTime  " + optionalText(h.maxTipSpeedTime()) + "\n";
+    s += "finalCrackLength " + number(h.finalCrackLength()) + "\n";
+    if (r.crackSettings.rayleighSpeed > 0) s += "rayleighSpeed    " + number(r.crackSettings.rayleighSpeed) + "\n";
+    s += "states           " + std::to_string(h.entries().size()) + "\n";
+    return s;
+}
+
+std::string plotSpeed(const CrackSampleReport& r, const std::string& caseDir)
+{
+    const std::string dir = samplerOutputDir(caseDir, "crackSample");
+    PlotRequest req;
+    req.png = (fs::path(dir) / "crackSample.png").string();
+    req.title = "crackSample: leading crack-tip speed";
+    req.xLabel = "time [s]";
+    req.yLabel = "tip speed [m/s]";
+    req.series.push_back({r.dataFile, 1, 13, 1, 1, "tip speed |x_t - x_(t-dt)| / dt", false});
+    if (r.crackSettings.rayleighSpeed > 0)
+    {
+        const std::string line = (fs::path(dir) / "crackSample.rayleigh.dat").string();
+        const std::string c = number(r.crackSettings.rayleighSpeed);
+        writeTextFile(line, "# rayleighSpeed of system/crackSampleDict, as a line over the sampled times\n" +
+                                number(r.rows.front().time) + " " + c + "\n" + number(r.rows.back().time) + " " + c + "\n");
+        req.series.push_back({line, 1, 2, 1, 1, "Rayleigh wave speed " + c + " m/s", false});
+    }
+    plotPng(req);
+    return req.png;
 }
 }
 
@@ -32,58 +148,80 @@ CrackSampleReport runCrackSample(const CrackSampleOptions& options, std::ostream
         throw FatalError("Missing dictionary", "cannot find " + dictPath + " (the settings of crackSample)",
                          SourceLocation{dictPath});
     const Dictionary dict = Dictionary::readFile(dictPath);
-    dict.checkKeywords({"damageThreshold"});
+    dict.checkKeywords({"damageThreshold", "crack"});
     const double threshold = dict.getScalarOr("damageThreshold", 0.0);
-    log << "damageThreshold " << threshold << ": a solid particle is damaged when D > " << threshold << "\n\n";
-
+    log << "damageThreshold " << threshold << ": a solid particle is damaged when D > " << threshold << "\n";
     CrackSampleReport report;
+    const Dictionary* crack = dict.found("crack") ? &dict.subDict("crack") : nullptr;
+    if (crack)
+    {
+        report.crackAnalysed = true;
+        report.crackSettings = readCrackTipSettings(*crack, threshold);
+        log << "crack tips from " << crack->describe() << "\n";
+    }
+    else if (options.plot)
+        dict.fail("crack", "-plot draws the crack-tip speed, which needs the crack sub-dictionary (crackTips.H)");
+    log << "\n";
+
     const auto times = selectTimes(caseDir, options.times);
     std::vector<std::string> without;
     for (const auto& t : times)
     {
         const std::string path = stateFilePath(caseDir, t.second);
-        const StateInfo info = readStateInfo(path);
-        if (!hasFractureFields(info))
+        if (!hasFractureFields(readStateInfo(path)))
         {
             without.push_back(t.second);
             continue;
         }
-        CrackSampleRow row{t.first, t.second, summariseFracture(readState(path), threshold)};
+        const SampledState state = readSampledState(caseDir, t.first, t.second, {});
+        CrackSampleRow row{t.first, t.second, summariseFracture(state.fields, threshold)};
         const FractureSummary& s = row.summary;
         char buf[256];
         std::snprintf(buf, sizeof buf, "Time = %s: %zu solid particles, %zu damaged (fraction %.4g), max D %.4g, mean D %.4g",
                       t.second.c_str(), s.solidParticles, s.damagedParticles, s.damagedFraction, s.maxDamage,
                       s.meanDamage);
         log << buf;
-        if (s.hasBrokenSprings) log << ", " << s.brokenSprings << " broken springs";
+        if (s.hasBrokenSpringMask) log << ", " << s.brokenSprings << " broken springs";
         log << "\n";
+        if (crack)
+        {
+            const CrackTipSettings cs = settingsFor(state, *crack, report.crackSettings);
+            stateField(state, fieldName::position);  // located errors for missing fields
+            stateField(state, damageFieldName);
+            if (cs.body >= 0) stateField(state, fieldName::body);
+            logCrack(report.crack.add(t.first, analyseCrackTips(state.fields, cs, cs.dp)), log);
+        }
         report.rows.push_back(row);
     }
     if (!without.empty())
     {
         log << "\nNote: " << without.size() << " of " << times.size() << " selected states carry no fracture fields ('"
-            << damageFieldName << "', '" << brokenSpringsFieldName << "'):";
+            << damageFieldName << "', '" << brokenSpringMaskFieldName << "'):";
         for (const std::string& n : without) log << " " << n;
         log << "\nNothing to sample there (the solver writes them once the pseudo-spring fracture is on).\n";
     }
     if (report.rows.empty()) return report;
 
-    std::ostringstream os;
-    os << "# crackSample: fracture of the solid particles; damaged: D > " << threshold
-       << "; brokenSprings -1: the state has no brokenSprings field\n"
-       << "# Time            solidParticles   damaged          damagedFraction  maxDamage        meanDamage       brokenSprings\n";
-    for (const CrackSampleRow& r : report.rows)
+    const fs::path out = fs::path(caseDir) / "postProcessing" / "crackSample" / report.rows.front().timeName;
+    report.dataFile = (out / "crackSample.dat").string();
+    writeTextFile(report.dataFile, dataText(report, threshold));
+    log << "\nWrote " << report.dataFile << "\n";
+    if (!crack) return report;
+
+    const std::string summary = summaryText(report);
+    report.summaryFile = (out / "crackSample.summary").string();
+    writeTextFile(report.summaryFile, summary);
+    log << "Wrote " << report.summaryFile << ":\n";
+    std::istringstream lines(summary);
+    for (std::string line; std::getline(lines, line);)
+        if (line.empty() || line[0] != '#') log << "    " << line << "\n";
+    if (const auto v = report.crack.maxTipSpeed(); v && report.crackSettings.rayleighSpeed > 0)
+        log << "    maxTipSpeed / rayleighSpeed = " << number(*v / report.crackSettings.rayleighSpeed) << "\n";
+    if (options.plot)
     {
-        char buf[256];
-        std::snprintf(buf, sizeof buf, "%-16.9g %-16zu %-16zu %-16.9g %-16.9g %-16.9g %lld\n", r.time,
-                      r.summary.solidParticles, r.summary.damagedParticles, r.summary.damagedFraction,
-                      r.summary.maxDamage, r.summary.meanDamage, r.summary.hasBrokenSprings ? r.summary.brokenSprings : -1LL);
-        os << buf;
+        report.pngFile = plotSpeed(report, caseDir);
+        log << "Wrote " << report.pngFile << "\n";
     }
-    report.dataFile = (fs::path(caseDir) / "postProcessing" / "crackSample" / report.rows.front().timeName /
-                       "crackSample.dat").string();
-    writeTextFile(report.dataFile, os.str());
-    log << "Wrote " << report.dataFile << "\n";
     return report;
 }
 }

@@ -1,7 +1,9 @@
 // What the fracture fields of one state say (paper section 3.3):
-//   damage         real per particle, D_i = broken / all pseudo-springs of i
-//   brokenSprings  int32 per particle, broken springs of i; every spring has
-//                  two ends, so the state's broken springs are the sum / 2
+//   damage            real per particle, D_i = broken / all pseudo-springs of i
+//   brokenSpringMask  int32 per particle, bit j set when pseudo-spring j of i
+//                     is broken; its popcount is the broken springs of i, and
+//                     as every spring has two ends the state's broken springs
+//                     are the sum of the popcounts / 2
 // Either may be absent; only solid particles (kind field) are counted.
 #pragma once
 #include "sphCore/particleFields.H"
@@ -10,18 +12,22 @@
 namespace sph
 {
 inline constexpr const char* damageFieldName = "damage";
-inline constexpr const char* brokenSpringsFieldName = "brokenSprings";
+inline constexpr const char* brokenSpringMaskFieldName = "brokenSpringMask";
 
 struct FractureSummary
 {
-    bool hasDamage = false, hasBrokenSprings = false;
+    bool hasDamage = false, hasBrokenSpringMask = false;
     std::size_t solidParticles = 0;
     std::size_t damagedParticles = 0;  // D > damageThreshold
     double damagedFraction = 0;        // damagedParticles / solidParticles
     double maxDamage = 0, meanDamage = 0;
-    long long brokenSprings = 0;
-    bool hasFractureFields() const { return hasDamage || hasBrokenSprings; }
+    long long brokenSprings = 0;       // from brokenSpringMask
+    bool hasFractureFields() const { return hasDamage || hasBrokenSpringMask; }
 };
+
+// Broken springs of particle i: the popcount of its mask (an integer field;
+// FatalError naming the field if it holds reals).
+int brokenSpringCount(const FieldArray& brokenSpringMask, std::size_t i);
 
 FractureSummary summariseFracture(const ParticleFields& fields, double damageThreshold);
 }

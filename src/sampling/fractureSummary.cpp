@@ -2,18 +2,35 @@
 #include "sphCore/particleKind.H"
 #include "stateFieldAccess.H"
 #include <algorithm>
+#include <bitset>
 #include <cstdint>
 
 namespace sph
 {
+int brokenSpringCount(const FieldArray& mask, std::size_t i)
+{
+    std::uint64_t bits = 0;
+    switch (mask.type)
+    {
+        case FieldType::int8: bits = std::uint8_t(mask.data<std::int8_t>()[i]); break;
+        case FieldType::int32: bits = std::uint32_t(mask.data<std::int32_t>()[i]); break;
+        case FieldType::int64: bits = std::uint64_t(mask.data<std::int64_t>()[i]); break;
+        case FieldType::float32:
+        case FieldType::float64:
+            throw FatalError("Bad field type", "field '" + mask.name + "' holds " + fieldTypeName(mask.type) +
+                                                   ", expected an integer bit mask of broken pseudo-springs (int32)");
+    }
+    return int(std::bitset<64>(bits).count());
+}
+
 FractureSummary summariseFracture(const ParticleFields& fields, double damageThreshold)
 {
     FractureSummary s;
     const FieldArray* kind = fields.find(fieldName::kind);
     const FieldArray* damage = fields.find(damageFieldName);
-    const FieldArray* broken = fields.find(brokenSpringsFieldName);
+    const FieldArray* mask = fields.find(brokenSpringMaskFieldName);
     s.hasDamage = damage != nullptr;
-    s.hasBrokenSprings = broken != nullptr;
+    s.hasBrokenSpringMask = mask != nullptr;
     long long brokenEnds = 0;
     double sum = 0;
     for (std::size_t i = 0; i < fields.count(); ++i)
@@ -27,7 +44,7 @@ FractureSummary summariseFracture(const ParticleFields& fields, double damageThr
             s.maxDamage = std::max(s.maxDamage, d);
             if (d > damageThreshold) ++s.damagedParticles;
         }
-        if (broken) brokenEnds += (long long)valueAsDouble(*broken, 0, i);
+        if (mask) brokenEnds += brokenSpringCount(*mask, i);
     }
     s.brokenSprings = brokenEnds / 2;
     if (s.solidParticles)

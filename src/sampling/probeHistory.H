@@ -1,7 +1,8 @@
 // probeHistory: samples the written states of a case with the samplers of
 // system/probeHistoryDict, writes postProcessing/<name>/<startTime>/<name>.dat,
-// and for a sampler with a reference computes its error metric
-// (postProcessing/<name>/<name>.metric) and, with -plot, draws
+// and for a sampler with a metric computes it (postProcessing/<name>/<name>.metric:
+// against the sampler's reference curve, or for a scalar metric such as
+// oscillationPeriod against the value in metric{}) and, with -plot, draws
 // postProcessing/<name>/<name>.png (sampled columns against time, or the
 // sampled curve over the reference on the reference's axes).
 //
@@ -13,6 +14,8 @@
 //                           xScale #eval{ sqrt(2*9.81/0.05715) }; yScale #eval{ 1/0.05715 }; }
 //               metric { type arrivalTimeRms; minY 1.2; } }
 //       tip   { type particle; body gate; position (0.29 0.05 0.079); fields (displacement velocity); }
+//       plate { type particle; body plate; position (0.2 0.01 0.01);
+//               metric { type oscillationPeriod; column displacement_z; period 0.276874; } }
 //       gate  { type body; body gate; }
 //       p1    { type point; position (0.4 0.05 0.01); }
 //   }

@@ -52,8 +52,10 @@ std::vector<SamplerSetup> readSamplers(const std::string& caseDir)
         }
         if (d.found("metric"))
         {
-            if (!s.hasReference) d.fail("metric", "a metric needs a reference { file ...; } to compare with");
             s.metric = readMetricSpec(d.subDict("metric"));
+            if (s.metric.needsReferenceCurve() && !s.hasReference)
+                d.fail("metric", "a metric needs a reference { file ...; } to compare with (type " + s.metric.type +
+                                     "; the scalar metrics give their reference value in metric { } instead)");
             s.hasMetric = true;
         }
         setups.push_back(std::move(s));
@@ -74,16 +76,49 @@ std::string valueText(double v)
     return buf;
 }
 
-// index of the sampled column the reference maps to
-std::size_t referenceColumn(const SamplerSetup& s, const std::vector<std::string>& columns)
+// index of the sampled column `column` ("" = the first) that the entry
+// `column` of the sub-dictionary `where` names
+std::size_t columnIndex(const SamplerSetup& s, const std::vector<std::string>& columns, const std::string& column,
+                        const std::string& where)
 {
-    if (s.reference.column.empty()) return 0;
-    const auto it = std::find(columns.begin(), columns.end(), s.reference.column);
+    if (column.empty()) return 0;
+    const auto it = std::find(columns.begin(), columns.end(), column);
     if (it != columns.end()) return std::size_t(it - columns.begin());
     std::string list;
     for (const std::string& c : columns) list += " " + c;
-    s.dict.subDict("reference").fail("column", "sampler '" + s.sampler->name() + "' has no column '" +
-                                                   s.reference.column + "'; its columns are:" + list);
+    s.dict.subDict(where).fail("column", "sampler '" + s.sampler->name() + "' has no column '" + column +
+                                             "'; its columns are:" + list);
+}
+
+// the sampled curve a metric measures and its result
+MetricResult evaluateMetric(const SamplerSetup& s, const SampledSeries& series, std::size_t refColumn)
+{
+    Curve sampled;
+    if (s.metric.needsReferenceCurve())
+    {
+        for (std::size_t i = 0; i < series.times.size(); ++i)
+        {
+            sampled.x.push_back(series.times[i] * s.reference.xScale);
+            sampled.y.push_back(series.rows[i][refColumn] * s.reference.yScale);
+        }
+        return s.metric.function(sampled, s.referenceCurve, s.metric.filter);
+    }
+    const std::size_t column = columnIndex(s, series.columns, s.metric.column, "metric");
+    for (std::size_t i = 0; i < series.times.size(); ++i)
+    {
+        sampled.x.push_back(series.times[i]);
+        sampled.y.push_back(series.rows[i][column]);
+    }
+    return s.metric.scalarFunction(sampled, s.metric.referenceValue, s.metric.filter);
+}
+
+// "Martin & Moyce (1952)" or "period 0.276874"
+std::string comparedWith(const SamplerSetup& s)
+{
+    if (s.metric.needsReferenceCurve()) return s.reference.title;
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%g", s.metric.referenceValue);
+    return s.metric.referenceKeyword + " " + buf;
 }
 
 void plot(const SamplerSetup& s, SamplerReport& r, const std::string& caseDir, std::size_t refColumn)
@@ -110,6 +145,7 @@ void plot(const SamplerSetup& s, SamplerReport& r, const std::string& caseDir, s
     {
         req.xLabel = "time [s]";
         req.yLabel = r.series.columns.size() == 1 ? r.series.columns[0] : "value";
+        if (r.hasMetric) req.title += ", " + r.metricType + ": " + metricText(r.metric);
         for (std::size_t c = 0; c < r.series.columns.size(); ++c)
             req.series.push_back({r.dataFile, 1, int(c) + 2, 1, 1, r.series.columns[c], false});
     }
@@ -171,21 +207,15 @@ std::vector<SamplerReport> runProbeHistory(const ProbeHistoryOptions& options, s
         writeSamplerData(r.dataFile, *s.sampler, r.series);
         log << "Wrote " << r.dataFile << "\n";
         std::size_t refColumn = 0;
-        if (s.hasReference) refColumn = referenceColumn(s, r.series.columns);
+        if (s.hasReference) refColumn = columnIndex(s, r.series.columns, s.reference.column, "reference");
         if (s.hasMetric)
         {
-            Curve sampled;
-            for (std::size_t i = 0; i < r.series.times.size(); ++i)
-            {
-                sampled.x.push_back(r.series.times[i] * s.reference.xScale);
-                sampled.y.push_back(r.series.rows[i][refColumn] * s.reference.yScale);
-            }
             r.hasMetric = true;
             r.metricType = s.metric.type;
-            r.metric = s.metric.function(sampled, s.referenceCurve, s.metric.filter);
+            r.metric = evaluateMetric(s, r.series, refColumn);
             r.metricFile = (fs::path(samplerOutputDir(caseDir, r.name)) / (r.name + ".metric")).string();
-            writeTextFile(r.metricFile, metricText(r.metric) + "\n");
-            log << r.name << ": " << r.metricType << " against " << s.reference.title << ": " << metricText(r.metric)
+            writeTextFile(r.metricFile, metricFileText(r.metric));
+            log << r.name << ": " << r.metricType << " against " << comparedWith(s) << ": " << metricText(r.metric)
                 << "\nWrote " << r.metricFile << "\n";
             if (r.metric.missed)
                 log << "Warning: " << r.metric.missed << " reference point(s) lie beyond the sampled curve "

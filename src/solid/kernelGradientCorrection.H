@@ -18,7 +18,11 @@
 // vanishes anyway when all f_ij are 0. "Degenerate" means
 // |det A| <= minRelativeDeterminant * max|A_ab|^3 (scale-free: A is
 // dimensionless, ~I for a full kernel support; a particle with 26 lattice
-// partners, or only the 7 of a cube corner, is far above the default 1e-5).
+// partners, or only the 7 of a cube corner, is far above the default 1e-2).
+// The threshold is not a round-off guard only: a particle at a crack face
+// whose intact springs lie almost in a plane has a nearly singular A, and its
+// huge B blew the crack-branching plate up (runaway speed at the crack tip
+// with 1e-5; stable with 1e-2).
 #pragma once
 #include "sphCore/mat3.H"
 #include <cmath>
@@ -33,16 +37,21 @@ SPH_HD SPH_INLINE Mat3 correctionMatrixTerm(real fij, real mj, real rhoj, const 
 
 struct KernelGradientCorrection
 {
-    real minRelativeDeterminant = real(1e-5);
+    real minRelativeDeterminant = real(1e-2);
 
-    // B = A^{-1}, or the identity when A is degenerate (see above)
-    SPH_HD Mat3 invert(const Mat3& A) const
+    SPH_HD bool invertible(const Mat3& A) const
     {
         real scale = 0;
         for (int r = 0; r < 3; ++r)
             for (int c = 0; c < 3; ++c) scale = fmax(scale, fabs(A.a[r][c]));
+        return fabs(determinant(A)) > minRelativeDeterminant * scale * scale * scale;
+    }
+
+    // B = A^{-1}, or the identity when A is degenerate (see above)
+    SPH_HD Mat3 invert(const Mat3& A) const
+    {
+        if (!invertible(A)) return Mat3::identity();
         const real det = determinant(A);
-        if (!(fabs(det) > minRelativeDeterminant * scale * scale * scale)) return Mat3::identity();
         const real s = real(1) / det;
         return Mat3((A.a[1][1] * A.a[2][2] - A.a[1][2] * A.a[2][1]) * s,
                     (A.a[0][2] * A.a[2][1] - A.a[0][1] * A.a[2][2]) * s,

@@ -3,7 +3,8 @@
 // and write per-particle results. Switched-off terms are template parameters,
 // so a scheme without them compiles to loops that do not contain them.
 //
-// Once per step, after the sort by cell (SelectParticles, Compact):
+// Once per step, after the sort by cell (SelectParticles, then flaggedIndices of
+// particleLists.H):
 //   the list of fluid particles and the list of wall particles that have a fluid
 //   particle in one of the 27 cells around them (a superset of the walls that any
 //   fluid particle sees: cells are >= 2h). Walls beyond get p = 0, rho = rho0,
@@ -109,17 +110,6 @@ struct SelectParticles
     {
         isFluid[i] = kind[i] == std::int8_t(ParticleKind::fluid);
         nearWall[i] = kind[i] == std::int8_t(ParticleKind::wall) && fluidAround(i);
-    }
-};
-
-// list[offset[i]] = i where flag[i] (offset: exclusive scan of flag)
-struct Compact
-{
-    const CellIndex *flag, *offset;
-    CellIndex* list;
-    SPH_HD void operator()(std::size_t i) const
-    {
-        if (flag[i]) list[offset[i]] = CellIndex(i);
     }
 };
 

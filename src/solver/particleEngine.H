@@ -99,6 +99,9 @@ public:
     // the bounds are not applied without one). Box: the blockParticlesDict
     // domain, closed, widened by 1e-3 dp.
     virtual void step(double deltaT) = 0;
+    // the time of the current state (for time-dependent loads, e.g. the ramp of
+    // traction zones); step() advances it by deltaT. 0 unless set.
+    virtual void setTime(double t) = 0;
     // the first unhealthy particle of the current state, if any (after a step
     // this is the result of the step's check: no extra device work)
     virtual std::optional<ParticleFault> fault() = 0;

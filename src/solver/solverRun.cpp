@@ -12,6 +12,7 @@
 #include <csignal>
 #include <cstdio>
 #include <deque>
+#include <map>
 #include <filesystem>
 #include <limits>
 
@@ -142,13 +143,44 @@ struct GoodState
     long index;
 };
 
+// The physics modules add the fields they keep (e.g. the solid's stresses) to
+// a state that lacks them, the first start from blockParticles' state: that
+// state is rewritten once with them (zero or initial values, same attributes),
+// so every written time of a case has the same fields for ParaView and probeHistory.
+void completeStartState(ParticleEngine& engine, const ParticleFields& initial, const StateMetadata& meta,
+                        const std::string& path)
+{
+    ParticleFields host;
+    engine.download(host);
+    if (host.fields().size() == initial.fields().size()) return;
+    std::string added;
+    for (const FieldArray& f : host.fields())
+        if (!initial.has(f.name)) added += (added.empty() ? "" : " ") + f.name;
+    writeState(path, host, meta);
+    std::printf("Added the fields (%s) to %s\n", added.c_str(), path.c_str());
+}
+
 // returns the name of the time written
+// The attributes of the start state that describe the case rather than the
+// time (the bodies table, dp, ... of blockParticles): every written state
+// carries them, so post-processing can read any time on its own.
+std::map<std::string, std::string> caseAttributes(const StateMetadata& start)
+{
+    std::map<std::string, std::string> a = start.attributes;
+    for (const char* perTime : {"precision", "backend", "application", "timeAnchor", "timeAnchorIndex",
+                                "timeAnchorDeltaT"})
+        a.erase(perTime);
+    return a;
+}
+
 std::string writeTime(ParticleEngine& engine, const std::string& caseDir, const TimeControl& tc, double t,
-                      long index, double dt, const TimeAnchor* anchor, WrittenTimes& written)
+                      long index, double dt, const TimeAnchor* anchor, WrittenTimes& written,
+                      const std::map<std::string, std::string>& caseAttrs)
 {
     ParticleFields host;
     engine.download(host);
     StateMetadata meta;
+    meta.attributes = caseAttrs;
     meta.time = t;
     meta.timeIndex = index;
     meta.deltaT = dt;
@@ -228,14 +260,18 @@ void printRemoved(const RemovedParticles& now, std::size_t total)
 }
 
 // Stability limits of the scene at the current largest speed (fluidRates.H
-// physics); +infinity where a phase or cause is absent.
+// and solidPasses.H physics); +infinity where a phase or cause is absent. The
+// acoustic limit takes the fastest wave: the fluid's c0 or a solid's
+// longitudinal wave speed sqrt((K + 4 mu/3) / rho0).
 TimeStepLimitsT<double> stepLimits(const SolverSettings& s, double maxSpeed)
 {
     const double inf = std::numeric_limits<double>::infinity();
-    if (s.fluidModel != FluidModel::weaklyCompressible || s.fluidMaterial < 0) return {inf, inf, inf};
-    const Material& w = s.fluid();
-    return TimeStepLimitsT<double>::compute(s.h(), w.c0, maxSpeed, s.viscous ? w.mu : 0.0, w.rho0,
-                                            norm(s.gravity));
+    const bool fluid = s.fluidModel == FluidModel::weaklyCompressible && s.fluidMaterial >= 0;
+    const double solidWave = s.maxSolidWaveSpeed();
+    if (!fluid && solidWave == 0) return {inf, inf, inf};
+    const double c = std::max(fluid ? s.fluid().c0 : 0.0, solidWave);
+    const double mu = fluid && s.viscous ? s.fluid().mu : 0.0;
+    return TimeStepLimitsT<double>::compute(s.h(), c, maxSpeed, mu, fluid ? s.fluid().rho0 : 1.0, norm(s.gravity));
 }
 
 // A fixed deltaT above a limit is refused before the first step.
@@ -245,7 +281,7 @@ void checkFixedDeltaT(const TimeControl& tc, const SolverSettings& s, double max
     using L = TimeStepLimitsT<double>;
     struct Named { const char* name; double limit, coefficient; const char* formula; };
     const Named all[3] = {
-        {"acoustic", l.acoustic, L::acousticCoefficient, "C h / (c0 + |v|max)"},
+        {"acoustic", l.acoustic, L::acousticCoefficient, "C h / (c + |v|max), c: c0 or the solid's wave speed"},
         {"viscous", l.viscous, L::viscousCoefficient, "C rho0 h^2 / mu"},
         {"body-force", l.bodyForce, L::bodyForceCoefficient, "C sqrt(h / |g|)"}};
     for (const Named& n : all)
@@ -329,6 +365,7 @@ void runSolver(const SolverOptions& options)
     auto engine = makeEngine(options.device, settings, initial);
     if (const auto f = engine->fault())
         throw FatalError("Unhealthy initial state", faultText(*f) + " in " + stateFilePath(caseDir, startName));
+    if (options.benchmarkSteps == 0) completeStartState(*engine, initial, meta, stateFilePath(caseDir, startName));
     std::printf("Backend : %s (%s)\n", engine->backend().c_str(), engine->description().c_str());
     std::printf("Device memory: %.1f MiB (%.1f bytes/particle)\n\n", engine->deviceBytes() / 1048576.0,
                 double(engine->deviceBytes()) / double(std::max<std::size_t>(initial.count(), 1)));
@@ -354,6 +391,7 @@ void runSolver(const SolverOptions& options)
     const TimeAnchor* fixedStep = tc.adjustTimeStep ? nullptr : &anchor;
     WriteSchedule schedule(tc, t, dt);
     WrittenTimes written(caseDir, tc.purgeWrite);
+    const std::map<std::string, std::string> caseAttrs = caseAttributes(meta);
     // a fixed step runs while endTime is more than half a step ahead (OpenFOAM);
     // an adjustable one lands on endTime
     const auto running = [&] { return tc.endTime - t > (tc.adjustTimeStep ? 1e-9 * dt : 0.5 * dt); };
@@ -373,6 +411,7 @@ void runSolver(const SolverOptions& options)
             dt = schedule.adjust(t, adjustedDeltaT(tc, settings, engine->maxSpeed()));
             dt = std::min(dt, tc.endTime - t);
         }
+        engine->setTime(t);
         engine->step(dt);
         ++index;
         t = fixedStep ? anchor.time + double(index - anchor.index) * dt : t + dt;
@@ -388,7 +427,7 @@ void runSolver(const SolverOptions& options)
         writtenNow = false;
         if (schedule.due(t, index, dt))
         {
-            good = {writeTime(*engine, caseDir, tc, t, index, dt, fixedStep, written), index};
+            good = {writeTime(*engine, caseDir, tc, t, index, dt, fixedStep, written, caseAttrs), index};
             writtenNow = true;
         }
         const double sincePrint = secondsSince(lastPrint);
@@ -407,7 +446,7 @@ void runSolver(const SolverOptions& options)
         std::printf("\n%s received at t = %g (step %ld): %s\n", signalName(int(stopSignal)), t, index,
                     writtenNow ? "the current state is on disk, stopping" : "writing the current state and stopping");
     // the last state is always written (also when endTime is not a write time)
-    if (!writtenNow) writeTime(*engine, caseDir, tc, t, index, dt, fixedStep, written);
+    if (!writtenNow) writeTime(*engine, caseDir, tc, t, index, dt, fixedStep, written, caseAttrs);
     const double wall = secondsSince(wall0);
     const long steps = index - startIndex;
     if (steps > 0)

@@ -17,14 +17,27 @@ enum class FluidModel
     weaklyCompressible  // WCSPH of the paper's section 2
 };
 
-// A material of constant/physicalProperties (fluid entries used so far).
+// A material of constant/physicalProperties.
 struct Material
 {
     std::string name;
     bool isFluid = false;
     double rho0 = 1000;  // reference density [kg/m^3]
-    double c0 = 0;       // artificial sound speed [m/s]
-    double mu = 0;       // dynamic viscosity [Pa s]
+    double c0 = 0;       // fluid: artificial sound speed [m/s]
+    double mu = 0;       // fluid: dynamic viscosity [Pa s]
+    double E = 0, nu = 0;       // solid: Young's modulus [Pa], Poisson's ratio
+    double failureStrain = 0;   // solid: pseudo-spring failure strain (0: no fracture, no spring state)
+    bool fractures() const { return !isFluid && failureStrain > 0; }
+};
+
+// The pseudo-spring solid of the paper's section 3 (system/sphSchemes,
+// solid { type pseudoSpring; ... }): used when the case has solid particles.
+struct SolidScheme
+{
+    double beta1 = 1.5, beta2 = 1.5;  // artificial viscosity between solid particles (paper: rubber gate)
+    double gamma = 0.25;              // artificial pressure, eq. (15) (paper: 0.25)
+    double springRadius = 1.8;        // pseudo-spring radius / dp (fracture/pseudoSpringNetwork.H)
+    double hourglassAlpha = 0.05;     // hourglass control, not in the paper (solid/hourglassControl.H); 0: off
 };
 
 struct SolverSettings
@@ -46,6 +59,13 @@ struct SolverSettings
     int fluidMaterial = -1;        // index of the (single) fluid material, -1 if none
     const Material& fluid() const { return materials.at(std::size_t(fluidMaterial)); }
     std::vector<Material> materials;     // index = the particles' "material" field
+
+    SolidScheme solid;
+    bool hasSolidMaterial() const;
+    bool anyFracture() const;
+    double maxSolidWaveSpeed() const;    // largest longitudinal wave speed of the solid materials (0: none)
+    // traction zones of blockParticlesDict: the load ramps up linearly over this time [s]
+    double tractionRampTime = 0;
 };
 
 // Reads system/sphSchemes, constant/physicalProperties and the domain and dp

@@ -1,11 +1,107 @@
 #include "solverSettings.H"
 #include "dictionary/dictionary.H"
+#include "solid/checkedElasticMaterial.H"
+#include <algorithm>
+#include <cmath>
+#include <initializer_list>
+#include <limits>
+#include <string>
+#include <vector>
 
 namespace sph
 {
 namespace
 {
+constexpr double inf = std::numeric_limits<double>::infinity();
+
 Vec3T<double> toVec(const std::array<double, 3>& a) { return Vec3T<double>(a[0], a[1], a[2]); }
+
+// 'rampTime' of the traction zones of the solids of blockParticlesDict; the
+// solver applies one ramp to all zones
+double readTractionRampTime(const Dictionary& blocks)
+{
+    if (!blocks.found("solids")) return 0;
+    const Dictionary& solids = blocks.subDict("solids");
+    double ramp = -1;
+    std::string first;
+    for (const std::string& name : solids.keys())
+    {
+        if (!solids.isDict(name) || !solids.subDict(name).found("traction")) continue;
+        const Dictionary& zones = solids.subDict(name).subDict("traction");
+        for (const std::string& zone : zones.keys())
+        {
+            if (!zones.isDict(zone)) continue;
+            const double t = zones.subDict(zone).getScalarOr("rampTime", 0.0, &dimTime);
+            if (ramp >= 0 && t != ramp)
+                zones.subDict(zone).fail("rampTime", "all traction zones must share one rampTime (zone '" + first +
+                                                         "' has " + std::to_string(ramp) + " s)");
+            if (ramp < 0) first = name + "/" + zone;
+            ramp = t;
+        }
+    }
+    return std::max(ramp, 0.0);
+}
+
+struct Coefficient
+{
+    const char* key;
+    double* value;  // default in, read value out
+    double max;
+};
+
+// An optional term `name { type none|model; key value; ... }` of a scheme:
+// absent keeps the defaults, 'type none' sets every coefficient to 0, and
+// each given coefficient must lie in [0, max].
+void readCoefficients(const Dictionary& parent, const std::string& name, const std::string& model,
+                      std::initializer_list<Coefficient> coefficients)
+{
+    if (!parent.found(name)) return;
+    const Dictionary& d = parent.subDict(name);
+    std::vector<std::string> keywords{"type"};
+    for (const Coefficient& c : coefficients) keywords.push_back(c.key);
+    d.checkKeywords(keywords);
+    const bool on = d.getChoiceOr("type", {"none", model}, model) == model;
+    for (const Coefficient& c : coefficients)
+    {
+        *c.value = on ? d.getScalarOr(c.key, *c.value) : 0;
+        if (!(*c.value >= 0 && *c.value <= c.max))
+            d.fail(c.key, std::string(c.key) + " must be >= 0" +
+                              (std::isfinite(c.max) ? " and <= " + std::to_string(c.max) : std::string()));
+    }
+}
+
+void readSolidScheme(const Dictionary& schemes, SolidScheme& s)
+{
+    if (!schemes.found("solid")) return;
+    const Dictionary& d = schemes.subDict("solid");
+    d.checkKeywords({"type", "artificialViscosity", "artificialPressure", "hourglassControl", "springRadius"});
+    d.getChoice("type", {"pseudoSpring"});
+    readCoefficients(d, "artificialViscosity", "monaghan", {{"beta1", &s.beta1, inf}, {"beta2", &s.beta2, inf}});
+    readCoefficients(d, "artificialPressure", "monaghan", {{"gamma", &s.gamma, inf}});
+    // alpha above ~0.25 makes the odd-even mode stiffer than the time step allows
+    readCoefficients(d, "hourglassControl", "ganzenmueller", {{"alpha", &s.hourglassAlpha, 0.25}});
+    s.springRadius = d.getScalarOr("springRadius", s.springRadius);
+    if (!(s.springRadius >= 1 && s.springRadius < 2.5))
+        d.fail("springRadius", "springRadius (in dp) must be in [1, 2.5): at most 32 springs per particle");
+}
+}
+
+bool SolverSettings::hasSolidMaterial() const
+{
+    return std::any_of(materials.begin(), materials.end(), [](const Material& m) { return !m.isFluid; });
+}
+
+bool SolverSettings::anyFracture() const
+{
+    return std::any_of(materials.begin(), materials.end(), [](const Material& m) { return m.fractures(); });
+}
+
+double SolverSettings::maxSolidWaveSpeed() const
+{
+    double c = 0;
+    for (const Material& m : materials)
+        if (!m.isFluid) c = std::max(c, double(ElasticMaterial::from(real(m.E), real(m.nu), real(m.rho0)).longitudinalWaveSpeed()));
+    return c;
 }
 
 SolverSettings readSolverSettings(const std::string& caseDir)
@@ -18,10 +114,11 @@ SolverSettings readSolverSettings(const std::string& caseDir)
     const Dictionary& domain = blocks.subDict("domain");
     s.domainMin = toVec(domain.getVector("min", &dimLength));
     s.domainMax = toVec(domain.getVector("max", &dimLength));
+    s.tractionRampTime = readTractionRampTime(blocks);
 
     const Dictionary schemes = Dictionary::readFile(caseDir + "/system/sphSchemes");
     schemes.checkKeywords({"kernel", "hOverDp", "fluid", "densityDiffusion", "viscosity", "artificialViscosity",
-                           "timeIntegration", "wall"});
+                           "timeIntegration", "wall", "solid"});
     schemes.getChoiceOr("kernel", {"wendlandC2"}, "wendlandC2");
     s.hOverDp = schemes.getScalarOr("hOverDp", 1.3);
     if (!(s.hOverDp >= 0.5 && s.hOverDp <= 4)) schemes.fail("hOverDp", "hOverDp must be in [0.5, 4]");
@@ -62,6 +159,11 @@ SolverSettings readSolverSettings(const std::string& caseDir)
         if (s.beta1 == 0 && s.beta2 == 0) s.artificialViscosity = false;
     }
 
+    readSolidScheme(schemes, s.solid);
+    if (s.solid.springRadius >= 2 * s.hOverDp)
+        schemes.fail("solid", "the spring radius " + std::to_string(s.solid.springRadius) +
+                                  " dp must lie inside the kernel support 2h = " + std::to_string(2 * s.hOverDp) + " dp");
+
     const Dictionary props = Dictionary::readFile(caseDir + "/constant/physicalProperties");
     props.checkKeywords({"gravity", "materials"});
     s.gravity = toVec(props.getVectorOr("gravity", {0, 0, 0}, &dimAcceleration));
@@ -82,7 +184,17 @@ SolverSettings readSolverSettings(const std::string& caseDir)
             fm.mu = m.getScalarOr("mu", 0.0, &dimDynViscosity);
             if (fm.mu < 0) m.fail("mu", "viscosity must be >= 0");
         }
-        else fm.rho0 = m.getPositive("rho", &dimDensity);
+        else
+        {
+            m.checkKeywords({"type", "rho", "E", "nu", "failureStrain"});
+            fm.rho0 = m.getPositive("rho", &dimDensity);
+            fm.E = m.getPositive("E", &dimPressure);
+            fm.nu = m.getScalar("nu", &dimless);
+            checkedElasticMaterial(fm.E, fm.nu, fm.rho0, name, m.where());
+            fm.failureStrain = m.getScalarOr("failureStrain", 0.0, &dimless);
+            if (!(fm.failureStrain >= 0 && fm.failureStrain < 1))
+                m.fail("failureStrain", "failureStrain must be in [0, 1) (0 or absent: no fracture)");
+        }
         if (fm.isFluid)
         {
             if (s.fluidMaterial >= 0)

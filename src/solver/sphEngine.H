@@ -5,10 +5,14 @@
 #include "fluidRates.H"
 #include "integration/predictorCorrector.H"
 #include "particleEngine.H"
+#include "particleLists.H"
+#include "solidModel.H"
 #include "sphCore/deviceFields.H"
 #include "sphCore/neighbourGrid.H"
 #include "sphCore/particleKind.H"
+#include <array>
 #include <chrono>
+#include <optional>
 #include <limits>
 
 namespace sph
@@ -193,13 +197,16 @@ public:
                 real(settings.supportRadius()))
     {
         fields_.upload(initial);
+        if (hasSolidParticles(initial)) solid_.emplace(settings, fields_);
         resizeWorkArrays();
         const double margin = 1e-3 * settings.dp;
         box_ = {real(settings.domainMin.x - margin), real(settings.domainMin.y - margin),
                 real(settings.domainMin.z - margin), real(settings.domainMax.x + margin),
                 real(settings.domainMax.y + margin), real(settings.domainMax.z + margin)};
         const double inf = std::numeric_limits<double>::infinity();
-        speedLimit_ = settings.fluidMaterial >= 0 ? 100 * settings.fluid().c0 : inf;
+        const double waveSpeed = std::max(settings.fluidMaterial >= 0 ? settings.fluid().c0 : 0.0,
+                                          solid_ ? settings.maxSolidWaveSpeed() : 0.0);
+        speedLimit_ = waveSpeed > 0 ? 100 * waveSpeed : inf;
         densityLow_ = settings.fluidMaterial >= 0 ? 0.5 * settings.fluid().rho0 : -inf;
         densityHigh_ = settings.fluidMaterial >= 0 ? 2 * settings.fluid().rho0 : inf;
     }
@@ -212,8 +219,11 @@ public:
         return fields_.deviceBytes() + grid_.deviceBytes() + start_.bytes() + velocityStart_.bytes() +
                densityStart_.bytes() + acceleration_.bytes() + densityRate_.bytes() + viscousStress_.bytes() +
                noSlipVelocity_.bytes() + cellHasFluid_.bytes() + isFluid_.bytes() + nearWall_.bytes() +
-               offsets_.bytes() + fluidList_.bytes() + nearWallList_.bytes() + keep_.bytes();
+               offsets_.bytes() + fluidList_.bytes() + nearWallList_.bytes() + keep_.bytes() +
+               (solid_ ? solid_->bytes() : 0);
     }
+
+    void setTime(double t) override { time_ = t; }
 
     void step(double deltaT) override
     {
@@ -226,16 +236,25 @@ public:
                                                  fields_.template get<real>(fieldName::position, 2), n);
             fields_.reorder(order);
         });
+        if (solid_) timed("solidLists", [&] { solid_->afterSort(fields_); });
         const MotionView m = motion();
         const StartView s = startView();
         const RateView r = rates();
         if (weaklyCompressible()) selectParticles(m, r);
         const FluidPredictorCorrector scheme{real(deltaT)};
-        timed("integration", [&] { Exec::forEach(n, SaveStart{m, s}); });
-        evaluateRates(m, r);
-        timed("integration", [&] { Exec::forEach(n, AdvanceHalfStep{m, s, r, scheme, false}); });
-        evaluateRates(m, r);
-        timed("integration", [&] { Exec::forEach(n, AdvanceHalfStep{m, s, r, scheme, true}); });
+        timed("integration", [&] {
+            Exec::forEach(n, SaveStart{m, s});
+            if (solid_) solid_->saveStart(fields_);
+        });
+        for (const bool corrector : {false, true})
+        {
+            // rates at n (predictor) and at n+1/2 (corrector), Algorithm 1 steps 3-5
+            evaluateRates(m, r, corrector ? time_ + 0.5 * deltaT : time_);
+            timed("integration", [&] {
+                Exec::forEach(n, AdvanceHalfStep{m, s, r, scheme, corrector});
+                if (solid_) solid_->advance(fields_, startVelocity(s), r.ax, r.ay, r.az, deltaT, corrector);
+            });
+        }
         if (weaklyCompressible())
         {
             // pressure of the final density, so a written state is consistent
@@ -246,6 +265,8 @@ public:
                 Exec::forEach(n, fluidPasses::FluidEos{sv, TaitEos(real(water.rho0), real(water.c0))});
             });
         }
+        if (solid_) timed("fracture", [&] { solid_->finishStep(fields_); });
+        time_ += deltaT;
         checked_ = false;
         timed("healthCheck", [&] { checkHealth(); });
     }
@@ -374,6 +395,7 @@ private:
         return {start_.data(), start_.data() + n, start_.data() + 2 * n, velocityStart_.data(),
                 velocityStart_.data() + n, velocityStart_.data() + 2 * n, densityStart_.data()};
     }
+    static std::array<const real*, 3> startVelocity(const engineDetail::StartView& s) { return {s.vx, s.vy, s.vz}; }
     engineDetail::RateView rates()
     {
         const std::size_t n = fields_.count();
@@ -391,20 +413,6 @@ private:
                 fields_.template get<real>(fieldName::pressure), m.kind};
     }
 
-    // indices of the particles with flag[i] != 0, in order, into list (size n); returns their count
-    std::size_t compact(const DeviceArray<CellIndex, Exec>& flag, DeviceArray<CellIndex, Exec>& list)
-    {
-        const std::size_t n = flag.size();
-        list.resize(n);
-        if (n == 0) return 0;
-        Exec::exclusiveScan(flag.data(), offsets_.data(), n);
-        CellIndex last[2];
-        Exec::toHost(&last[0], offsets_.data() + n - 1, 1);
-        Exec::toHost(&last[1], flag.data() + n - 1, 1);
-        Exec::forEach(n, fluidPasses::Compact{flag.data(), offsets_.data(), list.data()});
-        return std::size_t(last[0]) + std::size_t(last[1]);
-    }
-
     // After the sort: the fluid list and the list of walls with fluid around
     // them (fluidRates.H), and the state of everything that no pass visits.
     void selectParticles(const engineDetail::MotionView& m, const engineDetail::RateView& r)
@@ -414,35 +422,43 @@ private:
             const std::size_t n = fields_.count();
             const GridView grid = grid_.view();
             cellHasFluid_.resize(grid_.cellCount());
-            for (auto* a : {&isFluid_, &nearWall_, &offsets_}) a->resize(n);
+            for (auto* a : {&isFluid_, &nearWall_}) a->resize(n);
             Exec::forEach(grid_.cellCount(), MarkFluidCells{grid, m.kind, cellHasFluid_.data()});
             Exec::forEach(n, SelectParticles{grid, m.x, m.y, m.z, m.kind, cellHasFluid_.data(), isFluid_.data(),
                                              nearWall_.data()});
-            fluidCount_ = compact(isFluid_, fluidList_);
-            nearWallCount_ = compact(nearWall_, nearWallList_);
+            fluidCount_ = flaggedIndices(isFluid_, offsets_, fluidList_);
+            nearWallCount_ = flaggedIndices(nearWall_, offsets_, nearWallList_);
             Exec::forEach(n, ResetNonFluid{stateView(m), nearWall_.data(), real(settings_.fluid().rho0),
                                            settings_.viscous ? noSlipVelocity_.data() : nullptr, n, r.ax, r.ay,
                                            r.az, r.drho});
         });
     }
 
-    // rates of the current (start or predicted) state
-    void evaluateRates(const engineDetail::MotionView& m, const engineDetail::RateView& r)
+    // rates of the current (start or predicted) state at time t: the fluid's
+    // (or free fall), then the solid's, which overwrite those of solid particles
+    void evaluateRates(const engineDetail::MotionView& m, const engineDetail::RateView& r, double t)
     {
         const Vec3T<double>& g = settings_.gravity;
         if (!weaklyCompressible())
-        {
             timed("rates", [&] {
                 Exec::forEach(fields_.count(), engineDetail::GravityRates{m.kind, r, real(g.x), real(g.y), real(g.z)});
             });
-            return;
-        }
-        switch (settings_.densityDiffusion)
-        {
-            case DensityDiffusion::none: fluidRates<DensityDiffusion::none>(m, r); break;
-            case DensityDiffusion::molteniColagrossi: fluidRates<DensityDiffusion::molteniColagrossi>(m, r); break;
-            case DensityDiffusion::fourtakas: fluidRates<DensityDiffusion::fourtakas>(m, r); break;
-        }
+        else
+            switch (settings_.densityDiffusion)
+            {
+                case DensityDiffusion::none: fluidRates<DensityDiffusion::none>(m, r); break;
+                case DensityDiffusion::molteniColagrossi: fluidRates<DensityDiffusion::molteniColagrossi>(m, r); break;
+                case DensityDiffusion::fourtakas: fluidRates<DensityDiffusion::fourtakas>(m, r); break;
+            }
+        if (solid_) timed("solidRates", [&] { solid_->rates(fields_, r.ax, r.ay, r.az, r.drho, t); });
+    }
+
+    static bool hasSolidParticles(const ParticleFields& initial)
+    {
+        const std::int8_t* kind = initial.get<std::int8_t>(fieldName::kind);
+        for (std::size_t i = 0; i < initial.count(); ++i)
+            if (kind[i] == std::int8_t(ParticleKind::solid)) return true;
+        return false;
     }
 
     template <DensityDiffusion Diffusion>
@@ -521,5 +537,7 @@ private:
     RemovedParticles removed_;
     bool timing_ = false;
     StageTimings timings_;
+    std::optional<SolidModel<Exec>> solid_;  // only with solid particles
+    double time_ = 0;                        // of the current state (traction ramp)
 };
 }

@@ -103,6 +103,17 @@ inline constexpr const char* body = "body";          // int32, index into the ca
 inline constexpr const char* material = "material";  // int32, index into materials (-1: none)
 inline constexpr const char* tag = "tag";            // int32, bit flags (ParticleTag)
 inline constexpr const char* id = "id";              // int64, global particle id, stable for life
+
+// fields of solid particles (zero elsewhere): blockParticles writes the load of
+// traction zones, the solver adds the others (solver/solidModel.H)
+inline constexpr const char* tractionStress = "tractionStress";        // real x3, prescribed stress vector [Pa]
+inline constexpr const char* deviatoricStress = "deviatoricStress";    // real x6 (xx yy zz xy yz xz) [Pa]
+inline constexpr const char* strain = "strain";                        // real x6, integrated strain rate
+inline constexpr const char* referencePosition = "referencePosition";  // real x3, X at t = 0
+inline constexpr const char* springSlot = "springSlot";                // int32, pseudo-spring slot, -1: none
+inline constexpr const char* displacement = "displacement";            // real x3, u = x - X (with fracture)
+inline constexpr const char* brokenSpringMask = "brokenSpringMask";    // int32, bit k: k-th spring broken (fracture)
+inline constexpr const char* damage = "damage";                        // real, D_i = broken / all springs (fracture)
 }
 
 // Bit flags in the "tag" field.

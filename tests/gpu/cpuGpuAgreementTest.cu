@@ -1,7 +1,8 @@
-// CPU versus GPU on the same weakly compressible case: both backends advance
-// the same initial state by the same steps; the states are compared particle
-// by particle (matched by id). The case is prepared by bin/gpuCheck
-// (blockParticles on tutorials/damBreak3D) and named by SPH_AGREEMENT_CASE.
+// CPU versus GPU on the same case: both backends advance the same initial
+// state by the same steps; the states are compared particle by particle
+// (matched by id). The cases are prepared by bin/gpuCheck (blockParticles on
+// tutorials/damBreak3D and on tutorials/crackBranching3D at dp = 1 mm) and
+// named by SPH_AGREEMENT_CASE and SPH_SOLID_AGREEMENT_CASE.
 #include "caseIO/stateFile.H"
 #include "caseIO/timeDirectories.H"
 #include "solver/particleEngine.H"
@@ -19,7 +20,11 @@ namespace
 struct Difference
 {
     double position = 0, velocity = 0, density = 0;  // max abs differences
+    double stress = 0, maxStress = 0;                // deviatoric stress (solids), and its largest |S| on the CPU
+    long brokenA = 0, brokenB = 0;                   // broken spring ends (fracture)
 };
+
+int bits(std::int32_t m) { return __builtin_popcount(std::uint32_t(m)); }
 
 Difference compare(const ParticleFields& a, const ParticleFields& b)
 {
@@ -42,7 +47,70 @@ Difference compare(const ParticleFields& a, const ParticleFields& b)
         }
         d.density = std::max(d.density, double(std::abs(ra[i] - rb[j])));
     }
+    if (a.has(fieldName::deviatoricStress))
+    {
+        const real *sa = a.get<real>(fieldName::deviatoricStress), *sb = b.get<real>(fieldName::deviatoricStress);
+        for (std::size_t i = 0; i < n; ++i)
+            for (int c = 0; c < 6; ++c)
+            {
+                d.stress = std::max(d.stress, double(std::abs(sa[c * n + i] - sb[c * n + where.at(ida[i])])));
+                d.maxStress = std::max(d.maxStress, double(std::abs(sa[c * n + i])));
+            }
+    }
+    if (a.has(fieldName::brokenSpringMask))
+    {
+        const std::int32_t *ma = a.get<std::int32_t>(fieldName::brokenSpringMask),
+                           *mb = b.get<std::int32_t>(fieldName::brokenSpringMask);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            d.brokenA += bits(ma[i]);
+            d.brokenB += bits(mb[i]);
+        }
+    }
     return d;
+}
+
+struct Agreement
+{
+    Difference d;
+    double vmax, dp, rho0;
+    std::size_t particles;
+};
+
+// both backends from the case's time 0, `steps` steps of deltaT (0: the case's)
+Agreement advanceBoth(const std::string& caseDir, int steps, double deltaT = 0)
+{
+    const SolverSettings settings = readSolverSettings(caseDir);
+    TimeControl tc = TimeControl::read(caseDir);
+    if (deltaT > 0) tc.deltaT = deltaT;
+    const ParticleFields initial = readState(stateFilePath(caseDir, "0"));
+    auto cpu = makeHostEngine(settings, initial);
+    auto gpu = makeCudaEngine(settings, initial);
+    for (int k = 0; k < steps; ++k)
+    {
+        cpu->setTime(k * tc.deltaT);
+        gpu->setTime(k * tc.deltaT);
+        cpu->step(tc.deltaT);
+        gpu->step(tc.deltaT);
+    }
+    ParticleFields a, b;
+    cpu->download(a);
+    gpu->download(b);
+    EXPECT_EQ(a.count(), b.count());
+    const double rho0 = settings.fluidMaterial >= 0 ? settings.fluid().rho0 : settings.materials.front().rho0;
+    std::printf("CPU vs GPU after %d steps of %g s, %zu particles\n", steps, tc.deltaT, a.count());
+    return {compare(a, b), std::max(cpu->maxSpeed(), 1e-12), settings.dp, rho0, a.count()};
+}
+
+// prints and checks the motion: positions to dpTolerance dp, velocities to
+// speedTolerance of the largest speed
+void expectSameMotion(const Agreement& r, double dpTolerance, double speedTolerance)
+{
+    const Difference& d = r.d;
+    std::printf("  max |dx| = %.3e m (%.3e dp), max |dv| = %.3e m/s (%.3e of max speed %.3f)\n", d.position,
+                d.position / r.dp, d.velocity, d.velocity / r.vmax, r.vmax);
+    EXPECT_LT(d.position / r.dp, dpTolerance);
+    EXPECT_LT(d.velocity / r.vmax, speedTolerance);
 }
 }
 
@@ -50,32 +118,27 @@ TEST(Gpu, WeaklyCompressibleCpuAndGpuAgree)
 {
     const char* dir = std::getenv("SPH_AGREEMENT_CASE");
     if (!dir) GTEST_SKIP() << "SPH_AGREEMENT_CASE not set (bin/gpuCheck sets it)";
-    const std::string caseDir = dir;
-    const SolverSettings settings = readSolverSettings(caseDir);
-    const TimeControl tc = TimeControl::read(caseDir);
-    const ParticleFields initial = readState(stateFilePath(caseDir, "0"));
-    auto cpu = makeHostEngine(settings, initial);
-    auto gpu = makeCudaEngine(settings, initial);
-    const int steps = 250;
-    for (int k = 0; k < steps; ++k)
-    {
-        cpu->step(tc.deltaT);
-        gpu->step(tc.deltaT);
-    }
-    ParticleFields a, b;
-    cpu->download(a);
-    gpu->download(b);
-    ASSERT_EQ(a.count(), b.count());
-    const Difference d = compare(a, b);
-    const double vmax = std::max(cpu->maxSpeed(), 1e-12);
-    const double rho0 = settings.fluid().rho0;
-    std::printf("CPU vs GPU after %d steps of %g s, %zu particles: max |dx| = %.3e m (%.3e dp), "
-                "max |dv| = %.3e m/s (%.3e of max speed %.3f), max |drho| = %.3e kg/m3 (%.3e of rho0)\n",
-                steps, tc.deltaT, a.count(), d.position, d.position / settings.dp, d.velocity, d.velocity / vmax,
-                vmax, d.density, d.density / rho0);
+    const Agreement r = advanceBoth(dir, 250);
     // single precision, different summation order of the same pair terms:
     // differences stay at round-off level over this smooth start of the flow
-    EXPECT_LT(d.position / settings.dp, 1e-3);
-    EXPECT_LT(d.velocity / vmax, 1e-2);
-    EXPECT_LT(d.density / rho0, 1e-4);
+    expectSameMotion(r, 1e-3, 1e-2);
+    std::printf("  max |drho| = %.3e kg/m3 (%.3e of rho0)\n", r.d.density, r.d.density / r.rho0);
+    EXPECT_LT(r.d.density / r.rho0, 1e-4);
+}
+
+// The pseudo-spring solid with fracture: the crack-branching plate through
+// crack initiation (14-20 us at dp = 1 mm), 300 steps of 9e-8 s (the
+// stability limit there is 9.8e-8 s)
+TEST(Gpu, FracturingSolidCpuAndGpuAgree)
+{
+    const char* dir = std::getenv("SPH_SOLID_AGREEMENT_CASE");
+    if (!dir) GTEST_SKIP() << "SPH_SOLID_AGREEMENT_CASE not set (bin/gpuCheck sets it)";
+    const Agreement r = advanceBoth(dir, 300, 9e-8);
+    const Difference& d = r.d;
+    expectSameMotion(r, 1e-3, 2e-2);
+    std::printf("  max |dS| = %.3e Pa (%.3e of max |S| %.3e), broken spring ends %ld (CPU) %ld (GPU)\n", d.stress,
+                d.stress / d.maxStress, d.maxStress, d.brokenA, d.brokenB);
+    EXPECT_LT(d.stress / d.maxStress, 2e-2);
+    EXPECT_GT(d.brokenA, 0);  // the crack has started
+    EXPECT_LE(std::abs(d.brokenA - d.brokenB), std::max<long>(4, d.brokenA / 50));
 }

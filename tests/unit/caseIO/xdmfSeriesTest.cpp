@@ -65,7 +65,7 @@ TEST(XdmfSeries, indexesEveryTimeAndFieldWithRelativePaths)
     EXPECT_EQ(occurrences(x, "<Attribute "), 18u);
     EXPECT_EQ(occurrences(x, ">0.05/particles.h5:/fields/pressure</DataItem>"), 1u);
     EXPECT_EQ(occurrences(x, ">0/particles.h5:/fields/position</DataItem>"), 2u);  // geometry + attribute
-    EXPECT_EQ(occurrences(x, "Name=\"stress\" AttributeType=\"Tensor6\""), 2u);
+    EXPECT_EQ(occurrences(x, "Name=\"stress\" AttributeType=\"Matrix\""), 2u);
     EXPECT_EQ(occurrences(x, "Name=\"F\" AttributeType=\"Tensor\""), 2u);
     EXPECT_EQ(occurrences(x, "Name=\"velocity\" AttributeType=\"Vector\""), 2u);
     EXPECT_EQ(occurrences(x, "Name=\"quaternion\" AttributeType=\"Matrix\""), 2u);

@@ -1,5 +1,6 @@
 sph_add_gtest(particleGenerationUnitTests
   SOURCES generateParticlesTest.cpp caseSummaryTest.cpp readBlockParticlesDictTest.cpp
+          initialVelocityTest.cpp
   LIBS sphParticleGeneration
   LABELS unit)
 

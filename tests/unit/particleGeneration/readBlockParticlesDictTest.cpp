@@ -133,6 +133,30 @@ TEST_F(CaseDir, readsEveryBlockAndMaterial)
     EXPECT_NEAR(g.probes[0].position.y, 0.45, 1e-9);
 }
 
+TEST_F(CaseDir, readsTheInitialVelocityOfASolid)
+{
+    writeBlocksWithLine(15, "        traction { push { min (0.5 0 0); max (0.6 1 0.1); stress (1e3 0 0); rampTime 0.5; } }\n"
+                            "        initialVelocity { type uniform; value (0 0 #eval{ 0.2 / 2 }); }");
+    const BlockParticlesSpec s = readBlockParticlesDict(dir.string());
+    ASSERT_EQ(s.solids.size(), 1u);
+    EXPECT_EQ(s.solids[0].initialVelocity.type, "uniform");
+    EXPECT_EQ(s.solids[0].initialVelocity.where.firstLine, 16);
+    const GeneratedCase g = generateParticles(s);
+    EXPECT_EQ(g.bodies[2].initialVelocity, "uniform (0 0 0.1) m/s");
+    const std::size_t n = g.particles.count();
+    const real* v = g.particles.get<real>(fieldName::velocity);
+    const auto* body = g.particles.get<std::int32_t>(fieldName::body);
+    const auto* tag = g.particles.get<std::int32_t>(fieldName::tag);
+    for (std::size_t i = 0; i < n; ++i)
+        EXPECT_EQ(v[2 * n + i], body[i] == 2 && !(tag[i] & tagClamped) ? real(0.1) : real(0));
+}
+
+TEST_F(CaseDir, unknownInitialVelocityTypeListsTheValidOnes)
+{
+    writeBlocksWithLine(15, "        initialVelocity { type bending; }");
+    expectErrorAt("blockParticlesDict", 15, "valid choices: cantileverBendingMode uniform");
+}
+
 TEST_F(CaseDir, misspelledKeywordSuggestsTheRightOne)
 {
     writeBlocksWithLine(5, "    column { min (0 0 0); max (0.5 1 0.5); materail water; }");

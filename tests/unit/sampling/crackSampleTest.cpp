@@ -39,14 +39,15 @@ TEST(CrackSample, statesWithoutFractureFieldsGiveANote)
     EXPECT_NE(log.find("carry no fracture fields"), std::string::npos) << log;
 }
 
-TEST(CrackSample, countsDamagedSolidParticlesAndBrokenSprings)
+TEST(CrackSample, countsDamagedSolidParticlesAndBrokenSpringsFromTheMask)
 {
     ScratchDirectory dir("crackSampleDamage");
     ParticleFields f = makeFields(plate());
     real* d = f.add<real>(damageFieldName);
-    std::int32_t* b = f.add<std::int32_t>(brokenSpringsFieldName);
+    std::int32_t* b = f.add<std::int32_t>(brokenSpringMaskFieldName);
     d[0] = real(0.5); d[1] = real(0.25); d[4] = real(1);  // particle 4 is fluid: not counted
-    b[0] = 2; b[1] = 1; b[2] = 1;                         // 4 spring ends: 2 springs
+    b[0] = std::int32_t(0x80000001u); b[1] = 0x10; b[2] = 0x4;  // 4 spring ends: 2 springs
+    b[4] = 0xff;                                                // fluid: not counted
     writeTime(dir, 0.1, f, syntheticMetadata(0.1));
     writeFile(dir, "system/crackSampleDict", "damageThreshold 0.3;\n");
     const CrackSampleReport r = run(dir);
@@ -59,6 +60,9 @@ TEST(CrackSample, countsDamagedSolidParticlesAndBrokenSprings)
     EXPECT_DOUBLE_EQ(s.meanDamage, 0.75 / 4);
     EXPECT_EQ(s.brokenSprings, 2);
     EXPECT_EQ(r.dataFile, dir / "postProcessing/crackSample/0.1/crackSample.dat");
+    EXPECT_FALSE(r.crackAnalysed);  // no crack sub-dictionary: the summary only
+    EXPECT_TRUE(r.summaryFile.empty());
+    EXPECT_EQ(readFile(r.dataFile).find("branches"), std::string::npos);
 }
 
 TEST(CrackSample, dictionaryErrors)

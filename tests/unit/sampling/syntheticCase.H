@@ -8,6 +8,7 @@
 #include "sphCore/particleKind.H"
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,9 @@ struct Particle
 StateMetadata syntheticMetadata(double time);
 
 ParticleFields makeFields(const std::vector<Particle>& particles);
+
+// makeFields plus a real "damage" field, D_i = damageOf(particle i)
+ParticleFields withDamage(const std::vector<Particle>& particles, const std::function<double(const Particle&)>& damageOf);
 
 // <dir>/<timeName(t)>/particles.h5
 void writeTime(const ScratchDirectory& dir, double t, const std::vector<Particle>& particles);

@@ -46,6 +46,14 @@ ParticleFields makeFields(const std::vector<Particle>& ps)
     return f;
 }
 
+ParticleFields withDamage(const std::vector<Particle>& ps, const std::function<double(const Particle&)>& damageOf)
+{
+    ParticleFields f = makeFields(ps);
+    real* d = f.add<real>("damage");
+    for (std::size_t i = 0; i < ps.size(); ++i) d[i] = real(damageOf(ps[i]));
+    return f;
+}
+
 void writeTime(const ScratchDirectory& dir, double t, const ParticleFields& fields, const StateMetadata& meta)
 {
     std::filesystem::create_directories(dir.path() / timeName(t));

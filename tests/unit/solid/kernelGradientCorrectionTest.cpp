@@ -25,6 +25,7 @@ struct Solid
 {
     test::Lattice X;
     PseudoSpringNetwork net;
+    std::vector<std::uint8_t> f;  // interaction level f_ij per spring: 1 intact, 0 broken
     std::vector<real> rho, m;
     std::vector<Vec3> v;
 };
@@ -35,6 +36,7 @@ Solid makeSolid(double jitter)
     s.X = test::makeLattice(7, 7, 7, dp, jitter);
     s.net = buildPseudoSpringNetwork(s.X.size(), s.X.x.data(), s.X.y.data(), s.X.z.data(), nullptr,
                                      defaultSpringRadiusFactor * dp);
+    s.f.assign(s.net.springCount(), 1);
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> u(0.9, 1.1);
     for (std::size_t i = 0; i < s.X.size(); ++i)
@@ -61,14 +63,14 @@ Gradients velocityGradientOf(const Solid& s, std::size_t i, bool corrected = tru
     {
         const std::size_t j = std::size_t(s.net.partner[k]);
         const Vec3 xij = xi - s.X.at(j);
-        g.A += correctionMatrixTerm(real(s.net.state[k]), s.m[j], s.rho[j], xij, W.gradient(xij));
+        g.A += correctionMatrixTerm(real(s.f[k]), s.m[j], s.rho[j], xij, W.gradient(xij));
     }
     g.B = corrected ? KernelGradientCorrection{}.invert(g.A) : Mat3::identity();
     for (std::int32_t k = s.net.offsets[i]; k < s.net.offsets[i + 1]; ++k)
     {
         const std::size_t j = std::size_t(s.net.partner[k]);
         const Vec3 xij = xi - s.X.at(j);
-        const Vec3 fWhat = correctedGradient(g.B, W.gradient(xij)) * real(s.net.state[k]);
+        const Vec3 fWhat = correctedGradient(g.B, W.gradient(xij)) * real(s.f[k]);
         g.l += velocityGradientTerm(s.m[j], s.rho[j], s.v[i], s.v[j], fWhat);
     }
     return g;
@@ -136,7 +138,7 @@ TEST(CorrectedGradient, ReproducesLinearFieldAtCrackFaces)
             const double xi = s.X.x[i], xj = s.X.x[std::size_t(s.net.partner[k])];
             if ((xi - 3.5 * dp) * (xj - 3.5 * dp) < 0)
             {
-                s.net.state[k] = 0;
+                s.f[k] = 0;
                 ++broken;
             }
         }
@@ -150,7 +152,7 @@ TEST(CorrectedGradient, ParticleWithAllSpringsBrokenHasZeroGradient)
 {
     Solid s = makeSolid(0.0);
     const std::size_t i = 3 * 49 + 3 * 7 + 3;
-    for (std::int32_t k = s.net.offsets[i]; k < s.net.offsets[i + 1]; ++k) s.net.state[k] = 0;
+    for (std::int32_t k = s.net.offsets[i]; k < s.net.offsets[i + 1]; ++k) s.f[k] = 0;
     const Gradients g = velocityGradientOf(s, i);
     EXPECT_EQ(maxAbsDiff(g.B, Mat3::identity()), 0);  // identity fallback
     EXPECT_EQ(maxAbsDiff(g.l, Mat3()), 0);

@@ -42,9 +42,8 @@ TEST(PseudoSpringNetwork, LatticeParticlesGetThe3x3x3Block)
     EXPECT_EQ(springsOf(n, id(0, 0, 0)), 7);   // corner
     // ordered pairs: sum over offsets d in {-1,0,1}^3 of prod_k (5 - |d_k|), minus d = 0
     EXPECT_EQ(n.springCount(), std::size_t(13 * 13 * 13 - 125));
-    EXPECT_EQ(n.state, std::vector<std::uint8_t>(n.springCount(), 1));
 
-    // symmetric, same rest length both ways, sorted partners, lengths of the three shells
+    // symmetric, sorted partners, lengths of the three shells
     for (std::size_t i = 0; i < L.size(); ++i)
         for (std::int32_t k = n.offsets[i]; k < n.offsets[i + 1]; ++k)
         {
@@ -53,8 +52,7 @@ TEST(PseudoSpringNetwork, LatticeParticlesGetThe3x3x3Block)
             const auto b = n.partner.begin();
             const auto it = std::find(b + n.offsets[j], b + n.offsets[j + 1], std::int32_t(i));
             ASSERT_NE(it, b + n.offsets[j + 1]);
-            EXPECT_EQ(n.restLength[std::size_t(it - b)], n.restLength[k]);
-            const double r = n.restLength[k] / dp;
+            const double r = std::hypot(L.x[i] - L.x[j], L.y[i] - L.y[j], L.z[i] - L.z[j]) / dp;
             EXPECT_TRUE(std::fabs(r - 1) < 1e-3 || std::fabs(r - std::sqrt(2.0)) < 1e-3 ||
                         std::fabs(r - std::sqrt(3.0)) < 1e-3) << r;
         }
@@ -78,7 +76,7 @@ TEST(PseudoSpringNetwork, CellGridFindsTheSamePairsAsBruteForce)
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> u(0, 12 * dp);
     test::Lattice L;
-    for (int i = 0; i < 1500; ++i)
+    for (int i = 0; i < 500; ++i)  // about 14 partners each: within the 32 of the mask
     {
         L.x.push_back(real(u(rng) - 0.3));  // negative coordinates too
         L.y.push_back(real(u(rng)));
@@ -96,28 +94,12 @@ TEST(PseudoSpringNetwork, CellGridFindsTheSamePairsAsBruteForce)
     EXPECT_EQ(pairsOf(build(L, nullptr, radius)), brute);
 }
 
-TEST(PseudoSpringNetwork, ReorderKeepsSpringsRestLengthsAndStates)
+TEST(PseudoSpringNetwork, RejectsMoreSpringsThanTheMaskHolds)
 {
-    const test::Lattice L = test::makeLattice(4, 4, 3, dp, 0.1);
-    PseudoSpringNetwork n = build(L);
-    for (std::size_t s = 0; s < n.springCount(); s += 3) n.state[s] = 0;
-    std::vector<std::uint32_t> order(L.size());
-    for (std::size_t k = 0; k < order.size(); ++k) order[k] = std::uint32_t((k * 17 + 5) % order.size());
-    const PseudoSpringNetwork r = reorderedPseudoSpringNetwork(n, order);
-    ASSERT_EQ(r.springCount(), n.springCount());
-    for (std::size_t k = 0; k < order.size(); ++k)
-        for (std::int32_t s = r.offsets[k]; s < r.offsets[k + 1]; ++s)
-        {
-            const std::size_t i = order[k], j = order[std::size_t(r.partner[s])];
-            const auto b = n.partner.begin();
-            const auto it = std::find(b + n.offsets[i], b + n.offsets[i + 1], std::int32_t(j));
-            ASSERT_NE(it, b + n.offsets[i + 1]);
-            EXPECT_EQ(r.restLength[s], n.restLength[std::size_t(it - b)]);
-            EXPECT_EQ(r.state[s], n.state[std::size_t(it - b)]);
-        }
-    std::vector<std::uint32_t> bad(order);
-    bad[0] = bad[1];
-    EXPECT_THROW(reorderedPseudoSpringNetwork(n, bad), FatalError);
+    // radius 2.3 dp on a lattice: 26 + 6 (2 dp) + 24 (sqrt(5) dp) partners for an interior particle
+    const test::Lattice L = test::makeLattice(5, 5, 5, dp);
+    EXPECT_THROW(build(L, nullptr, 2.3 * dp), FatalError);
+    EXPECT_EQ(springsOf(build(L, nullptr, 2.1 * dp), std::size_t((2 * 5 + 2) * 5 + 2)), 32);  // exactly the mask
 }
 
 TEST(PseudoSpringNetwork, RejectsNonPositiveRadius)

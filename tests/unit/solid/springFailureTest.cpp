@@ -29,11 +29,31 @@ TEST(SpringFailure, BrokenSpringNeverHeals)
 
 TEST(SpringFailure, DamageIsTheBrokenFraction)
 {
-    const std::uint8_t state[] = {1, 0, 1, 1, 0, 0, 0};
-    EXPECT_EQ(damage(state, 0, 4), real(0.25));
-    EXPECT_EQ(damage(state, 4, 7), real(1));
-    EXPECT_EQ(damage(state, 2, 2), real(0));  // no springs
+    EXPECT_EQ(damageOfMask(0b0100u, 4), real(0.25));
+    EXPECT_EQ(damageOfMask(0b0111u, 3), real(1));
+    EXPECT_EQ(damageOfMask(0xFFFFFFFFu, 32), real(1));
+    EXPECT_EQ(damageOfMask(0u, 26), real(0));
+    EXPECT_EQ(damageOfMask(0u, 0), real(0));  // no springs
 }
+
+// Network of n particles with the identity slot map (slot = index)
+struct SlotNetwork
+{
+    PseudoSpringNetwork net;
+    std::vector<std::int32_t> slot, indexOfSlot, mask;
+    explicit SlotNetwork(PseudoSpringNetwork n) : net(std::move(n))
+    {
+        const std::size_t count = net.particleCount();
+        for (std::size_t i = 0; i < count; ++i) slot.push_back(std::int32_t(i));
+        indexOfSlot = slot;
+        mask.assign(count, 0);
+    }
+    SpringNetworkView view()
+    {
+        return {net.offsets.data(), net.partner.data(), slot.data(), indexOfSlot.data(), mask.data()};
+    }
+    bool broken(std::size_t i, int k) const { return (std::uint32_t(mask[i]) >> k) & 1u; }
+};
 
 // Two particles pulled apart step by step, then pushed back: both stored
 // directions of the spring break in the first step with strain >= eps_f and
@@ -43,26 +63,23 @@ TEST(BreakSprings, PairBreaksTogetherAndStaysBrokenOnCompression)
     const double dp = 2e-4;
     const std::size_t n = 3;
     std::vector<real> X = {0, real(dp), real(-dp), 0, 0, 0, 0, 0, 0};  // x components, then y, then z
-    const PseudoSpringNetwork net0 = buildPseudoSpringNetwork(n, X.data(), X.data() + n, X.data() + 2 * n, nullptr,
-                                                              1.1 * dp);
+    SlotNetwork s(buildPseudoSpringNetwork(n, X.data(), X.data() + n, X.data() + 2 * n, nullptr, 1.1 * dp));
     // springs: 0->1, 0->2 (particle 0), 1->0, 2->0
-    ASSERT_EQ(net0.springCount(), 4u);
-    ASSERT_EQ(net0.partner, (std::vector<std::int32_t>{1, 2, 0, 0}));
-    PseudoSpringNetwork net = net0;
+    ASSERT_EQ(s.net.springCount(), 4u);
+    ASSERT_EQ(s.net.partner, (std::vector<std::int32_t>{1, 2, 0, 0}));
     std::vector<real> u(3 * n, 0), D(n, -1);
     const real epsF = real(0.01);
-    const BreakSprings update{n, X.data(), u.data(), net.offsets.data(), net.partner.data(), net.restLength.data(),
-                              net.state.data(), D.data(), SpringFailure{epsF}};
+    const BreakSprings update{n, X.data(), u.data(), s.view(), s.mask.data(), D.data(), SpringFailure{epsF}};
 
     int brokeAt = -1;
     for (int step = 1; step <= 20; ++step)
     {
         u[1] = real(step * 0.001 * dp);  // particle 1 moves away along x: strain = step * 1e-3
         for (std::size_t i = 0; i < n; ++i) update(i);
-        const real strain = springStrain(Vec3(X[1], 0, 0), Vec3(u[1], 0, 0), net.restLength[2]);
-        if (brokeAt < 0 && net.state[0] == 0) brokeAt = step;
-        EXPECT_EQ(net.state[0] == 0, strain >= epsF || brokeAt > 0) << step;  // spring 0->1
-        EXPECT_EQ(net.state[2], net.state[0]);                                // spring 1->0
+        const real strain = springStrain(Vec3(X[1], 0, 0), Vec3(u[1], 0, 0), real(dp));
+        if (brokeAt < 0 && s.broken(0, 0)) brokeAt = step;
+        EXPECT_EQ(s.broken(0, 0), strain >= epsF || brokeAt > 0) << step;  // spring 0->1
+        EXPECT_EQ(s.broken(1, 0), s.broken(0, 0));                         // spring 1->0
     }
     EXPECT_GE(brokeAt, 9);
     EXPECT_LE(brokeAt, 11);
@@ -74,9 +91,24 @@ TEST(BreakSprings, PairBreaksTogetherAndStaysBrokenOnCompression)
     {
         u[1] = real(step * 0.001 * dp);
         for (std::size_t i = 0; i < n; ++i) update(i);
-        EXPECT_EQ(net.state[0], 0);
-        EXPECT_EQ(net.state[2], 0);
+        EXPECT_TRUE(s.broken(0, 0));
+        EXPECT_TRUE(s.broken(1, 0));
     }
-    EXPECT_EQ(net.state[1], 1);  // 0->2
-    EXPECT_EQ(net.state[3], 1);  // 2->0
+    EXPECT_FALSE(s.broken(0, 1));  // 0->2
+    EXPECT_FALSE(s.broken(2, 0));  // 2->0
+}
+
+// A spring whose partner left the domain (indexOfSlot -1) counts as broken.
+TEST(BreakSprings, RemovedPartnerBreaksTheSpring)
+{
+    const double dp = 1e-3;
+    const std::size_t n = 2;
+    std::vector<real> X = {0, real(dp), 0, 0, 0, 0};
+    SlotNetwork s(buildPseudoSpringNetwork(n, X.data(), X.data() + n, X.data() + 2 * n, nullptr, 1.5 * dp));
+    std::vector<real> u(3 * n, 0), D(n, 0);
+    s.indexOfSlot[1] = -1;
+    const BreakSprings update{n, X.data(), u.data(), s.view(), s.mask.data(), D.data(), SpringFailure{real(0.01)}};
+    update(0);
+    EXPECT_TRUE(s.broken(0, 0));
+    EXPECT_EQ(D[0], real(1));
 }
