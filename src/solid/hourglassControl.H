@@ -12,15 +12,19 @@
 // everywhere instead of along a crack.
 //
 // The control penalises only the part of the deformation that no linear map
-// explains. F_i, the deformation gradient of particle i's intact springs, is
+// explains, between interior particles (all 26 springs intact). F_i, the deformation gradient of particle i's intact springs, is
 // the least-squares linear map from reference to current separations:
 //   G_i = sum_j w_j x_ji (x) gradW(X_ij),  A0_i = sum_j w_j X_ji (x) gradW(X_ij),
 //   F_i = G_i A0_i^-1      (exact for any homogeneous deformation x = F X + c)
-// and each intact spring gets the restoring pair force
-//   f_i = -k_ij e_ij,  e_ij = (F_i + F_j)/2 X_ji - x_ji,  k_ij = alpha E dp^2 / |X_ij|
-// (f_j = -f_i: momentum is conserved). e_ij vanishes for rigid motion and any
-// homogeneous strain, so smooth fields feel it only at O(dp^2), while the
-// odd-even mode gets a stiffness of order alpha E dp.
+// and each intact spring between two interior particles gets the central,
+// restoring pair force along the current bond direction n_ij
+//   f_i = -k_ij (e_ij . n) n,  e_ij = (F_i + F_j)/2 X_ji - x_ji,  k_ij = alpha E dp^2 / |X_ij|
+// (f_j = -f_i: linear and angular momentum are conserved). e_ij vanishes for
+// rigid motion, homogeneous strain and, with the symmetric interior stencil,
+// quadratic fields (bending), while the odd-even mode gets a stiffness of
+// order alpha E dp. Particles of a surface or a crack face (fewer springs)
+// take no part: there the one-sided F of a bending field has an O(dp) error
+// that the penalty turned into a spurious softening.
 #pragma once
 #include "solid/kernelGradientCorrection.H"
 #include "sphCore/mat3.H"
@@ -50,13 +54,19 @@ SPH_HD SPH_INLINE bool validDeformationGradient(const Mat3& F) { return determin
 
 struct HourglassControl
 {
+    // springs of an interior lattice particle (the 3x3x3 block): only particles
+    // with all of them intact get a deformation gradient and the control
+    static constexpr int fullStencil = 26;
+
     real alpha;  // dimensionless coefficient (0: off)
 
     // force on i from its spring to j; E: Young's modulus, dp: particle spacing
     SPH_HD Vec3 force(const Mat3& Fi, const Mat3& Fj, const Vec3& Xji, const Vec3& xji, real E, real dp) const
     {
         const Vec3 e = (Fi + Fj) * real(0.5) * Xji - xji;
-        return e * (-alpha * E * dp * dp / norm(Xji));
+        const real r = norm(xji);
+        const Vec3 n = xji * (real(1) / r);
+        return n * (-alpha * E * dp * dp / norm(Xji) * dot(e, n));
     }
 };
 }

@@ -9,7 +9,8 @@
 //   l_i            velocity gradient, eq. (19)          -> strain rate, spin (eqs. 17-18)
 //   drho_i/dt      continuity, eq. (21)
 //   dv_i/dt        momentum with pi_ij and P^a_ij, eqs. (15), (22)
-// Every term of i uses B_i only, so B is never stored. The solid pressure
+// Every term of i uses B_i only, so B is never stored. A particle whose A_i
+// is degenerate (its intact springs do not span 3D) gets no solid rates. The solid pressure
 // p = K (rho/rho0 - 1) (section 3.2) is evaluated from the density on the fly.
 // With hourglass control (solid/hourglassControl.H, not in the paper) a pass
 // SolidDeformationGradient first stores F_i of every solid particle, and
@@ -147,17 +148,26 @@ struct SolidDeformationGradient
         const std::size_t i = list[k];
         const Vec3 Xi = hourglass.reference(i);
         DeformationGradientSums sums;
+        int intact = 0;
         springs.forEachIntactSpring(i, [&](std::size_t j, int) {
             const Vec3 Xij = Xi - hourglass.reference(j);
             const real w = s.mass[j] / materials.of(s.material[j]).rho0;
             sums.add(w, -Xij, hourglass.separation(s, i, j), kernel.gradient(Xij));
+            ++intact;
         });
-        hourglass.F.store(i, sums.deformationGradient(KernelGradientCorrection()));
+        // interior particles only (the full, symmetric stencil): there F is exact
+        // for quadratic fields such as bending; a one-sided estimate at a surface
+        // or crack face is not, and penalising its error softened a bending plate
+        const bool interior = intact >= HourglassControl::fullStencil;
+        hourglass.F.store(i, interior ? sums.deformationGradient(KernelGradientCorrection()) : Mat3());
     }
 };
 
 struct SolidRates
 {
+    // the springs of a corner particle of an intact lattice block
+    static constexpr int minIntactSprings = 7;
+
     const std::uint32_t* list;
     SolidStateView s;
     SpringNetworkView springs;
@@ -180,11 +190,30 @@ struct SolidRates
         const real rhoi = s.rho[i];
 
         Mat3 A;  // eq. (20), intact springs only (f_ij = 0 drops a spring from every sum)
+        int intact = 0;
         springs.forEachIntactSpring(i, [&](std::size_t j, int) {
             const Vec3 xij = xi - s.position(j);
             A += correctionMatrixTerm(real(1), s.mass[j], s.rho[j], xij, kernel.gradient(xij));
+            ++intact;
         });
-        const Mat3 B = KernelGradientCorrection().invert(A);
+        // A particle with fewer intact springs than a cube corner has, or whose
+        // springs no longer span 3D (a fragment of a few particles, a ligament at
+        // a crack face), has no meaningful corrected gradient: with 1-3 springs
+        // left the crack-branching plate (dp = 0.5 mm) got densities of 0.3-2.6
+        // rho0 and runaway speeds. Such a particle feels no solid forces (it
+        // moves on as a free fragment) and keeps its density.
+        const KernelGradientCorrection correction;
+        if (intact < minIntactSprings || !correction.invertible(A))
+        {
+            const Vec3 a = gravity + traction.force(i) * (real(1) / s.mass[i]);
+            ax[i] = a.x;
+            ay[i] = a.y;
+            az[i] = a.z;
+            drho[i] = 0;
+            velocityGradient.store(k, Mat3());
+            return;
+        }
+        const Mat3 B = correction.invert(A);
 
         const real pi = mat.pressure(rhoi);
         const SymMat3 sigmai = cauchyStress(s.S.load(i), pi);

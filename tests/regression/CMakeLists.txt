@@ -8,10 +8,12 @@ sph_add_gtest(regressionTests
     hydrostaticTankTest.cpp
     damBreakFrontTest.cpp
     timeStepRefusalTest.cpp
+    crackBranchingTest.cpp
   LIBS sphCaseIO sphDictionary
   LABELS regression
   TIMEOUT 400)
 target_compile_definitions(regressionTests PRIVATE
   SPH_BLOCKPARTICLES_EXE="$<TARGET_FILE:blockParticles>"
-  SPH_SPHFSIFOAM_EXE="$<TARGET_FILE:sphFsiFoam>")
-add_dependencies(regressionTests blockParticles sphFsiFoam)
+  SPH_SPHFSIFOAM_EXE="$<TARGET_FILE:sphFsiFoam>"
+  SPH_CRACKSAMPLE_EXE="$<TARGET_FILE:crackSample>")
+add_dependencies(regressionTests blockParticles sphFsiFoam crackSample)

@@ -3,6 +3,7 @@
 // executables (their paths are compile definitions) run on it.
 #pragma once
 #include <string>
+#include <vector>
 
 namespace sph::regression
 {
@@ -10,7 +11,9 @@ namespace sph::regression
 // logs) to a new temporary folder named after tag; returns its path.
 std::string copyTutorial(const std::string& tutorial, const std::string& tag);
 
-// Sets entry key (scoped "a/b") of the dictionary file to valueText (expanded rewrite).
+// Sets entry key (scoped "a/b") of the dictionary file to valueText, editing
+// only that entry's text as sphDictionary -set does: entries that use it
+// through $variables or #eval (e.g. everything built from dp) follow it.
 void setEntry(const std::string& dictFile, const std::string& key, const std::string& valueText);
 
 struct RunResult
@@ -22,6 +25,17 @@ struct RunResult
 // Runs "<executable> -case <caseDir> <arguments>" with one OpenMP thread (the
 // tests themselves run in parallel).
 RunResult runOnCase(const std::string& executable, const std::string& caseDir, const std::string& arguments = "");
+
+struct EntryEdit
+{
+    std::string file;  // relative to the case, e.g. "system/controlDict"
+    std::string key, value;
+};
+
+// copyTutorial, then setEntry for each edit, then blockParticles on the copy
+// (std::runtime_error with its output if that fails); returns the copy's path.
+std::string preparedTutorial(const std::string& tutorial, const std::string& tag,
+                             const std::vector<EntryEdit>& edits);
 
 // The state of the newest time folder of the case.
 std::string latestStatePath(const std::string& caseDir);

@@ -1,4 +1,5 @@
 #include "regressionCase.H"
+#include "dictionary/dictionaryTextEdit.H"
 #include "caseIO/timeDirectories.H"
 #include "dictionary/dictionary.H"
 #include "sphCore/fatalError.H"
@@ -6,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -25,9 +27,18 @@ std::string copyTutorial(const std::string& tutorial, const std::string& tag)
 
 void setEntry(const std::string& dictFile, const std::string& key, const std::string& valueText)
 {
-    Dictionary d = Dictionary::readFile(dictFile);
-    d.set(key, valueText);
-    d.writeFile(dictFile);
+    const TextEdit e = setInText(dictFile, readFileText(dictFile), key, valueText, std::string(SPH_SOURCE_DIR) + "/etc");
+    writeFileAtomically(dictFile, e.text);
+}
+
+std::string preparedTutorial(const std::string& tutorial, const std::string& tag,
+                             const std::vector<EntryEdit>& edits)
+{
+    const std::string c = copyTutorial(tutorial, tag);
+    for (const EntryEdit& e : edits) setEntry(c + "/" + e.file, e.key, e.value);
+    const RunResult r = runOnCase(SPH_BLOCKPARTICLES_EXE, c);
+    if (r.exitCode != 0) throw std::runtime_error("blockParticles failed on " + c + ":\n" + r.output);
+    return c;
 }
 
 RunResult runOnCase(const std::string& executable, const std::string& caseDir, const std::string& arguments)

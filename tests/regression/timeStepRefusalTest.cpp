@@ -11,10 +11,9 @@ using namespace sph::regression;
 
 TEST(TimeStepRefusal, UnstableFixedDeltaTStopsBeforeTheFirstStep)
 {
-    const std::string c = copyTutorial("hydrostaticTank", "refusal");
-    setEntry(c + "/system/blockParticlesDict", "dp", "0.01");
-    setEntry(c + "/system/controlDict", "deltaT", "1e-3");
-    ASSERT_EQ(runOnCase(SPH_BLOCKPARTICLES_EXE, c).exitCode, 0);
+    const std::string c = preparedTutorial("hydrostaticTank", "refusal",
+                                           {{"system/blockParticlesDict", "dp", "0.01"},
+                                            {"system/controlDict", "deltaT", "1e-3"}});
     const RunResult r = runOnCase(SPH_SPHFSIFOAM_EXE, c, "-device cpu");
     EXPECT_EQ(r.exitCode, 1) << r.output;
     // acoustic limit 0.25 h / c0 with h = 1.5 dp = 0.015 m, c0 = 15 m/s: 2.5e-4 s

@@ -73,10 +73,10 @@ void run(const ArgList& args)
 
     const StableTimeStep dt = stableTimeStep(spec, g);
     std::printf("Largest stable time step: %g s\n"
-                "    acoustic   0.25 h/c_max    = %g s (c_max = %g m/s)\n"
+                "    acoustic   0.25 h/(c_max + |v|max) = %g s (c_max = %g m/s, |v|max = %g m/s)\n"
                 "    viscous    0.125 h^2 rho/mu = %g s\n"
                 "    body force 0.25 sqrt(h/|g|) = %g s\n\n",
-                dt.limit(), dt.acoustic, dt.cMax, dt.viscous, dt.bodyForce);
+                dt.limit(), dt.acoustic, dt.cMax, dt.maxSpeed, dt.viscous, dt.bodyForce);
 
     const std::string timeDir = caseDir + "/" + timeName(0);
     std::filesystem::create_directories(timeDir);
