@@ -60,7 +60,7 @@ struct ParticleFault
     std::int32_t body = -1;  // the "body" field, -1 when the state has none
     Vec3T<double> position, velocity;
     double density = 0, pressure = 0;
-    double speedLimit = 0;                  // |v| bound: 100 c0 of the fluid (infinite without one)
+    double speedLimit = 0;                  // |v| bound: 100 x the fastest wave speed (fluid c0, solid c_L)
     double densityLow = 0, densityHigh = 0;  // fluid density bounds: (0.5, 2) rho0
 };
 
@@ -94,9 +94,10 @@ public:
     // one step of the paper's Algorithm 1: first the particles outside the
     // domain box are removed (they never reach the neighbour grid), then the
     // state is advanced, then its health is checked (fault()). Health rule:
-    // every position, velocity, density and pressure is finite, |v| <= 100 c0
-    // and a fluid density lies in (0.5, 2) rho0 (c0, rho0 of the fluid material;
-    // the bounds are not applied without one). Box: the blockParticlesDict
+    // every position, velocity, density and pressure is finite, |v| <= 100 c
+    // (c the fastest wave speed: the fluid's c0 or a solid's longitudinal wave
+    // speed) and a fluid density lies in (0.5, 2) rho0 (rho0 of the fluid
+    // material; the bounds are not applied without one). Box: the blockParticlesDict
     // domain, closed, widened by 1e-3 dp.
     virtual void step(double deltaT) = 0;
     // the time of the current state (for time-dependent loads, e.g. the ramp of

@@ -221,7 +221,8 @@ std::string faultText(const ParticleFault& f)
         case FaultField::velocity: std::snprintf(buf, sizeof buf, "a non-finite velocity %s", v.c_str()); break;
         case FaultField::speed:
             std::snprintf(buf, sizeof buf, "a runaway speed: velocity %s, |v| = %.6g m/s above the limit %.6g m/s "
-                          "(100 c0 of the fluid)", v.c_str(), norm(f.velocity), f.speedLimit);
+                          "(100 times the fastest wave speed: the fluid's c0 or a solid's longitudinal wave speed)",
+                          v.c_str(), norm(f.velocity), f.speedLimit);
             break;
         case FaultField::density: std::snprintf(buf, sizeof buf, "a non-finite density %g", f.density); break;
         case FaultField::densityRange:
