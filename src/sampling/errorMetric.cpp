@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 namespace sph
 {
@@ -61,7 +62,13 @@ std::string formatted(const char* fmt, double a, double b = 0)
 }
 }
 
-MetricResult arrivalTimeRms(const Curve& sampled, const Curve& reference, const PointFilter& filter)
+namespace
+{
+// rms and max of difference(s, X, Y) over the reference points the filter
+// accepts, s the sampled curve without NaN; a nullopt difference is "missed"
+template <class Difference>
+MetricResult againstReference(const Curve& sampled, const Curve& reference, const PointFilter& filter,
+                              Difference difference)
 {
     const Curve s = withoutNaN(sampled);
     Accumulator acc;
@@ -69,30 +76,33 @@ MetricResult arrivalTimeRms(const Curve& sampled, const Curve& reference, const 
     {
         const double X = reference.x[p], Y = reference.y[p];
         if (!filter.accepts(X, Y)) continue;
-        const auto k = std::size_t(std::find_if(s.y.begin(), s.y.end(), [&](double y) { return y >= Y; }) - s.y.begin());
-        if (k == s.y.size()) { ++acc.r.missed; continue; }
-        const double xSim = k == 0 ? s.x[0]
-                                   : s.x[k - 1] + (Y - s.y[k - 1]) * (s.x[k] - s.x[k - 1]) / (s.y[k] - s.y[k - 1]);
-        acc.add(xSim - X);
+        if (const std::optional<double> d = difference(s, X, Y)) acc.add(*d);
+        else ++acc.r.missed;
     }
     return acc.result();
+}
+}
+
+MetricResult arrivalTimeRms(const Curve& sampled, const Curve& reference, const PointFilter& filter)
+{
+    return againstReference(sampled, reference, filter, [](const Curve& s, double X, double Y) -> std::optional<double> {
+        const auto k = std::size_t(std::find_if(s.y.begin(), s.y.end(), [&](double y) { return y >= Y; }) - s.y.begin());
+        if (k == s.y.size()) return std::nullopt;
+        const double xSim = k == 0 ? s.x[0]
+                                   : s.x[k - 1] + (Y - s.y[k - 1]) * (s.x[k] - s.x[k - 1]) / (s.y[k] - s.y[k - 1]);
+        return xSim - X;
+    });
 }
 
 MetricResult valueRms(const Curve& sampled, const Curve& reference, const PointFilter& filter)
 {
-    const Curve s = withoutNaN(sampled);
-    Accumulator acc;
-    for (std::size_t p = 0; p < reference.x.size(); ++p)
-    {
-        const double X = reference.x[p], Y = reference.y[p];
-        if (!filter.accepts(X, Y)) continue;
-        if (s.x.empty() || X < s.x.front() || X > s.x.back()) { ++acc.r.missed; continue; }
+    return againstReference(sampled, reference, filter, [](const Curve& s, double X, double Y) -> std::optional<double> {
+        if (s.x.empty() || X < s.x.front() || X > s.x.back()) return std::nullopt;
         const auto k = std::size_t(std::lower_bound(s.x.begin(), s.x.end(), X) - s.x.begin());
         const double ySim = s.x[k] == X ? s.y[k]
                                         : s.y[k - 1] + (X - s.x[k - 1]) * (s.y[k] - s.y[k - 1]) / (s.x[k] - s.x[k - 1]);
-        acc.add(ySim - Y);
-    }
-    return acc.result();
+        return ySim - Y;
+    });
 }
 
 double OscillationAnalysis::amplitude(std::size_t k) const

@@ -158,12 +158,7 @@ std::vector<double> ParticleSampler::sample(const SampledState& s)
     row.push_back(valueAsDouble(stateField(s, fieldName::density), 0, i));
     for (std::size_t f = 0; f < extraFields_.size(); ++f)
     {
-        const FieldArray& a = stateField(s, extraFields_[f]);
-        if (a.components != extraComponents_[f])
-            throw FatalError("Field changed shape", "field '" + a.name + "' of state " + s.path + " has " +
-                                                        std::to_string(a.components) + " components, the initial state " +
-                                                        std::to_string(extraComponents_[f]),
-                             SourceLocation{s.path});
+        const FieldArray& a = stateField(s, extraFields_[f], extraComponents_[f]);
         for (int k = 0; k < a.components; ++k) row.push_back(valueAsDouble(a, k, i));
     }
     return row;

@@ -76,12 +76,7 @@ std::vector<double> PointSampler::sample(const SampledState& s)
     std::vector<std::vector<double>> values;
     for (std::size_t f = 0; f < fields_.size(); ++f)
     {
-        const FieldArray& a = stateField(s, fields_[f]);
-        if (a.components != components_[f])
-            throw FatalError("Field changed shape", "field '" + a.name + "' of state " + s.path + " has " +
-                                                        std::to_string(a.components) + " components, the initial state " +
-                                                        std::to_string(components_[f]),
-                             SourceLocation{s.path});
+        const FieldArray& a = stateField(s, fields_[f], components_[f]);
         for (int k = 0; k < a.components; ++k)
         {
             std::vector<double> v;

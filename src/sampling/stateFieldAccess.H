@@ -26,6 +26,9 @@ SampledState readSampledState(const std::string& caseDir, double time, const std
 // The field `name` of the state; FatalError naming the field, the state file
 // and the fields it has.
 const FieldArray& stateField(const SampledState& s, const std::string& name);
+// the same, and FatalError "Field changed shape" unless it has `components`
+// (the count the initial state had)
+const FieldArray& stateField(const SampledState& s, const std::string& name, int components);
 
 // Component k of a field (any type), converted to double.
 std::vector<double> componentAsDouble(const FieldArray& f, int k);

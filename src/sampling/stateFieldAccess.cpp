@@ -27,6 +27,17 @@ const FieldArray& stateField(const SampledState& s, const std::string& name)
                      SourceLocation{s.path});
 }
 
+const FieldArray& stateField(const SampledState& s, const std::string& name, int components)
+{
+    const FieldArray& a = stateField(s, name);
+    if (a.components != components)
+        throw FatalError("Field changed shape", "field '" + a.name + "' of state " + s.path + " has " +
+                                                    std::to_string(a.components) + " components, the initial state " +
+                                                    std::to_string(components),
+                         SourceLocation{s.path});
+    return a;
+}
+
 double valueAsDouble(const FieldArray& f, int k, std::size_t i)
 {
     const std::size_t at = std::size_t(k) * f.count() + i;
