@@ -15,6 +15,12 @@
 // valueRms: d = y_sim(X) - Y with y_sim linearly interpolated at X; an X
 //   outside the sampled x range is "missed".
 // Both report rms = sqrt(mean d^2) and max = max |d| over the n used points.
+// peak: the largest y of the sampled curve and of the reference, each over its
+//   points that the filters accept (minX/maxX bound the time window of the
+//   first swing, say), and their x. Reports peak, time, reference,
+//   referenceTime, relativeError = (peak - reference)/reference,
+//   timeError = time - referenceTime, and n (sampled points used); the
+//   largest sample itself, not interpolated between samples.
 //
 // Scalar metrics compare with one number given in the metric dictionary and
 // need no reference curve; they analyse the sampled column `column` (default:
@@ -72,6 +78,7 @@ using ScalarMetricFunction = MetricResult (*)(const Curve& sampled, double refer
 
 MetricResult arrivalTimeRms(const Curve& sampled, const Curve& reference, const PointFilter& filter);
 MetricResult valueRms(const Curve& sampled, const Curve& reference, const PointFilter& filter);
+MetricResult peakValue(const Curve& sampled, const Curve& reference, const PointFilter& filter);
 MetricResult oscillationPeriod(const Curve& sampled, double referencePeriod, const PointFilter& filter);
 
 // The zero crossings and half-period peaks oscillationPeriod measures

@@ -105,6 +105,36 @@ MetricResult valueRms(const Curve& sampled, const Curve& reference, const PointF
     });
 }
 
+namespace
+{
+// the sample of largest y among those the filter accepts: (x, y), or NaNs
+std::pair<double, double> largestSample(const Curve& c, const PointFilter& filter, std::size_t& used)
+{
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    std::pair<double, double> best{nan, nan};
+    used = 0;
+    for (std::size_t k = 0; k < c.x.size(); ++k)
+    {
+        if (!std::isfinite(c.x[k]) || !std::isfinite(c.y[k]) || !filter.accepts(c.x[k], c.y[k])) continue;
+        if (used++ == 0 || c.y[k] > best.second) best = {c.x[k], c.y[k]};
+    }
+    return best;
+}
+}
+
+MetricResult peakValue(const Curve& sampled, const Curve& reference, const PointFilter& filter)
+{
+    std::size_t used = 0, referenceUsed = 0;
+    const auto [x, y] = largestSample(sampled, filter, used);
+    const auto [X, Y] = largestSample(reference, filter, referenceUsed);
+    MetricResult r;
+    r.n = used;
+    r.values = {{"peak", y},      {"time", x},
+                {"reference", Y}, {"referenceTime", X},
+                {"relativeError", (y - Y) / Y}, {"timeError", x - X}};
+    return r;
+}
+
 double OscillationAnalysis::amplitude(std::size_t k) const
 {
     if (k == 0 || k >= peaks.size()) return std::numeric_limits<double>::quiet_NaN();
@@ -179,6 +209,7 @@ const std::map<std::string, MetricFunction>& metricTypes()
     static const std::map<std::string, MetricFunction> types = {
         {"arrivalTimeRms", &arrivalTimeRms},
         {"valueRms", &valueRms},
+        {"peak", &peakValue},
     };
     return types;
 }

@@ -48,7 +48,7 @@ std::vector<SamplerSetup> readSamplers(const std::string& caseDir)
             s.hasReference = true;
             s.reference = readReferenceSpec(d.subDict("reference"), caseDir);
             s.referenceCurve = readReferenceCsv(s.reference.file, s.reference.xColumn, s.reference.yColumn,
-                                                d.entry("reference").where);
+                                                d.entry("reference").where, s.reference.select);
         }
         if (d.found("metric"))
         {

@@ -69,7 +69,7 @@ std::string expandPath(const std::string& text, const std::string& caseDir, cons
 
 ReferenceSpec readReferenceSpec(const Dictionary& d, const std::string& caseDir)
 {
-    d.checkKeywords({"file", "xColumn", "yColumn", "column", "xScale", "yScale", "title"});
+    d.checkKeywords({"file", "xColumn", "yColumn", "column", "xScale", "yScale", "title", "select"});
     ReferenceSpec r;
     r.where = d.where();
     r.file = expandPath(d.getWord("file"), caseDir, d, "file");
@@ -79,12 +79,19 @@ ReferenceSpec readReferenceSpec(const Dictionary& d, const std::string& caseDir)
     r.xScale = d.getScalarOr("xScale", 1.0);
     r.yScale = d.getScalarOr("yScale", 1.0);
     r.title = d.getWordOr("title", std::filesystem::path(r.file).filename().string());
+    if (d.found("select"))
+    {
+        const Dictionary& sel = d.subDict("select");
+        for (const std::string& column : sel.keys()) r.select.emplace_back(column, sel.getWord(column));
+    }
     return r;
 }
 
 Curve readReferenceCsv(const std::string& path, const std::string& xColumn, const std::string& yColumn,
-                       const SourceLocation& requestedAt)
+                       const SourceLocation& requestedAt,
+                       const std::vector<std::pair<std::string, std::string>>& select)
 {
+    std::vector<int> selectColumn(select.size(), -1);
     std::ifstream in(path);
     if (!in)
         throw FatalError("Missing reference file", "cannot open reference file '" + path + "'", requestedAt);
@@ -108,8 +115,16 @@ Curve readReferenceCsv(const std::string& path, const std::string& xColumn, cons
                     throw FatalError("Malformed reference file", "empty column name in the header line", here);
                 if (header[k] == xColumn) ix = int(k);
                 if (header[k] == yColumn) iy = int(k);
+                for (std::size_t q = 0; q < select.size(); ++q)
+                    if (header[k] == select[q].first) selectColumn[q] = int(k);
                 list += " " + header[k];
             }
+            for (std::size_t q = 0; q < select.size(); ++q)
+                if (selectColumn[q] < 0)
+                    throw FatalError("Unknown reference column",
+                                     "reference file '" + path + "' has no column '" + select[q].first +
+                                         "' to select rows by; its columns are:" + list,
+                                     requestedAt);
             if (ix < 0 || iy < 0)
                 throw FatalError("Unknown reference column",
                                  "reference file '" + path + "' has no column '" + (ix < 0 ? xColumn : yColumn) +
@@ -122,6 +137,10 @@ Curve readReferenceCsv(const std::string& path, const std::string& xColumn, cons
                              "line has " + std::to_string(row.size()) + " cells, the header " +
                                  std::to_string(header.size()) + " (an empty cell is written as nothing between commas)",
                              here);
+        bool selected = true;
+        for (std::size_t q = 0; q < select.size(); ++q)
+            selected = selected && row[std::size_t(selectColumn[q])] == select[q].second;
+        if (!selected) continue;
         double v[2];
         bool missing = false;
         const int cols[2] = {ix, iy};

@@ -5,19 +5,24 @@
 //
 // Once per step, after the sort by cell (SelectParticles, then flaggedIndices of
 // particleLists.H):
-//   the list of fluid particles and the list of wall particles that have a fluid
-//   particle in one of the 27 cells around them (a superset of the walls that any
+//   the list of fluid particles and the list of boundary particles (walls and,
+//   in a coupled scene, structure particles) that have a fluid particle in one
+//   of the 27 cells around them (a superset of the boundary particles that any
 //   fluid particle sees: cells are >= 2h). Walls beyond get p = 0, rho = rho0,
-//   v_w = v (ResetFarWalls), the values of a wall without fluid neighbours, and
+//   v_w = v (ResetNonFluid), the values of a wall without fluid neighbours, and
 //   no pass visits them. The passes run over these lists (OverList), so the
 //   threads share equal work and the far walls cost nothing.
 // One evaluation of the rates (Algorithm 1, steps 3-4) is:
 //   FluidEos            p_i from rho_i for fluid particles, eq. (4)
-//   WallExtrapolation   p_w, rho_w, no-slip v_w of the near walls, eqs. (9)-(10)
+//   WallExtrapolation   p_w, rho_w, no-slip v_w of the near walls, eqs. (9)-(10);
+//                       p_a, rho_a, m~_a of the near structure particles (section 4)
 //   VelocityGradient    tau_i = mu (l + l^T) of fluid and near walls, eq. (3)  [viscosity on]
-//   FluidRates          dv_i/dt (eq. (6)) and drho_i/dt (eq. (5)) of fluid particles
+//   FluidRates          dv_i/dt (eqs. (6), (23)) and drho_i/dt (eq. (5)) of fluid particles
+// and, in a coupled scene, StructureLoads (couplingPasses.H) adds eq. (24) to
+// the structure particles' rates.
 #pragma once
 #include "boundary/generalizedWall.H"
+#include "coupling/structureBoundary.H"
 #include "fluid/continuity.H"
 #include "fluid/momentum.H"
 #include "fluid/taitEos.H"
@@ -28,6 +33,20 @@
 
 namespace sph::fluidPasses
 {
+// The boundary state of structure particles seen by the water (section 4,
+// coupling/structureBoundary.H), particle-indexed; all nullptr in a scene
+// without structure particles.
+struct StructureBoundaryView
+{
+    real *p, *rho, *mass;       // p_a (eq. 9), rho_a (eq. 10), m~_a = rho_a V_a
+    const real* acceleration;   // 3 n: a_a of the last evaluation (eq. 9)
+    std::size_t n;
+    SPH_HD Vec3 accelerationOf(std::size_t i) const
+    {
+        return Vec3(acceleration[i], acceleration[n + i], acceleration[2 * n + i]);
+    }
+};
+
 // Read-only view of the particle state that every pass needs.
 struct StateView
 {
@@ -35,8 +54,10 @@ struct StateView
     const real *x, *y, *z, *vx, *vy, *vz, *mass;
     real *rho, *p;
     const std::int8_t* kind;
+    StructureBoundaryView structure{};
     SPH_HD bool isFluid(std::size_t i) const { return kind[i] == std::int8_t(ParticleKind::fluid); }
     SPH_HD bool isWall(std::size_t i) const { return kind[i] == std::int8_t(ParticleKind::wall); }
+    SPH_HD bool isSolid(std::size_t i) const { return kind[i] == std::int8_t(ParticleKind::solid); }
     SPH_HD Vec3 position(std::size_t i) const { return Vec3(x[i], y[i], z[i]); }
     SPH_HD Vec3 velocity(std::size_t i) const { return Vec3(vx[i], vy[i], vz[i]); }
 };
@@ -87,14 +108,15 @@ struct MarkFluidCells
     }
 };
 
-// isFluid[i], and nearWall[i] = 1 for a wall particle with fluid in one of its 27 cells
+// isFluid[i], and nearBoundary[i] = 1 for a wall or structure particle with
+// fluid in one of its 27 cells
 struct SelectParticles
 {
     GridView grid;
     const real *x, *y, *z;
     const std::int8_t* kind;
     const std::uint8_t* cellHasFluid;
-    CellIndex *isFluid, *nearWall;
+    CellIndex *isFluid, *nearBoundary;
     SPH_HD bool fluidAround(std::size_t i) const
     {
         const int cx = grid.clampCoord(x[i], grid.originX, grid.nx);
@@ -109,7 +131,8 @@ struct SelectParticles
     SPH_HD void operator()(std::size_t i) const
     {
         isFluid[i] = kind[i] == std::int8_t(ParticleKind::fluid);
-        nearWall[i] = kind[i] == std::int8_t(ParticleKind::wall) && fluidAround(i);
+        nearBoundary[i] = (kind[i] == std::int8_t(ParticleKind::wall) || kind[i] == std::int8_t(ParticleKind::solid)) &&
+                          fluidAround(i);
     }
 };
 
@@ -120,7 +143,7 @@ struct SelectParticles
 struct ResetNonFluid
 {
     StateView s;
-    const CellIndex* nearWall;
+    const CellIndex* nearBoundary;
     real rho0;
     real* noSlip;  // 3 n, or nullptr
     std::size_t n;
@@ -129,7 +152,7 @@ struct ResetNonFluid
     {
         if (s.isFluid(i)) return;
         ax[i] = ay[i] = az[i] = drho[i] = 0;
-        if (!s.isWall(i) || nearWall[i]) return;
+        if (!s.isWall(i) || nearBoundary[i]) return;
         s.p[i] = 0;
         s.rho[i] = rho0;
         if (noSlip)
@@ -151,7 +174,9 @@ struct FluidEos
     }
 };
 
-// Generalized wall (Adami et al. 2012), eqs. (9)-(10); fixed walls (a_w = 0).
+// Generalized wall (Adami et al. 2012), eqs. (9)-(10): fixed walls (a_w = 0)
+// get p_w, rho_w and the no-slip velocity; structure particles (section 4)
+// get p_a, rho_a with their own acceleration, and m~_a, in s.structure.
 struct WallExtrapolation
 {
     StateView s;
@@ -173,9 +198,18 @@ struct WallExtrapolation
     };
     SPH_HD void operator()(std::size_t i) const
     {
-        if (!s.isWall(i)) return;
+        const bool structure = s.isSolid(i);
+        if (!s.isWall(i) && !structure) return;
         Sum sum{s, kernel, WallExtrapolationSums()};
         forEachNeighbour(s.grid, s.x, s.y, s.z, i, kernel.supportRadius(), sum);
+        if (structure)
+        {
+            const WallState w = wall.finish(sum.sums, s.structure.accelerationOf(i), s.velocity(i));
+            s.structure.p[i] = w.pressure;
+            s.structure.rho[i] = w.density;
+            s.structure.mass[i] = StructureBoundaryMass()(s.mass[i], s.rho[i], w.density);
+            return;
+        }
         const WallState w = wall.finish(sum.sums, Vec3(), s.velocity(i));
         s.p[i] = w.pressure;
         s.rho[i] = w.density;
@@ -222,11 +256,14 @@ struct VelocityGradient
     }
 };
 
-// Momentum (eq. (6)) and continuity with delta-SPH (eq. (5)) of a fluid
-// particle (launched over the fluid list).
+// Momentum (eqs. (6), (23)) and continuity with delta-SPH (eq. (5)) of a fluid
+// particle (launched over the fluid list). A structure neighbour a enters with
+// its boundary state (p_a, rho_a, m~_a) and only the pressure and
+// artificial-viscosity terms of eq. (23), as a wall without the viscous stress.
 template <DensityDiffusion Diffusion, bool Viscous, bool ArtificialVisc>
 struct FluidRates
 {
+    using StructurePair = FluidMomentumPairT<real, ArtificialVisc, false>;  // eq. (23)
     StateView s;
     ViscousView visc;
     WendlandC2 kernel;
@@ -241,13 +278,25 @@ struct FluidRates
         Vec3 vi;
         real rhoi;
         FluidMomentumSumT<real> acc;
+        FluidMomentumSumT<real> structureAcc;  // eq. (23): the structure neighbours
         real densityRate;
         SPH_HD void operator()(std::size_t j, real dx, real dy, real dz, real r2)
         {
             const StateView& s = pass.s;
             const bool fluid = s.isFluid(j);
-            if (!fluid && !s.isWall(j)) return;
             const Vec3 xij(dx, dy, dz);
+            if (s.isSolid(j))
+            {
+                const Vec3 gradW = xij * pass.kernel.gradientFactor(sqrt(r2));
+                const Vec3 vij = vi - s.velocity(j);
+                const real rhoa = s.structure.rho[j], ma = s.structure.mass[j];
+                densityRate += ma * dot(vij, gradW);
+                StructurePair{pass.momentum.artificialViscosity}.add(structureAcc, xij, vij, rhoi, rhoa,
+                                                                      s.structure.p[j] / (rhoa * rhoa), ma,
+                                                                      SymMat3(), gradW);
+                return;
+            }
+            if (!fluid && !s.isWall(j)) return;
             const Vec3 gradW = xij * pass.kernel.gradientFactor(sqrt(r2));
             const Vec3 vij = vi - s.velocity(j);
             const real rhoj = s.rho[j], pj = s.p[j], mj = s.mass[j];
@@ -260,9 +309,11 @@ struct FluidRates
     SPH_HD void operator()(std::size_t i) const
     {
         const real rhoi = s.rho[i];
-        Sum sum{*this, s.velocity(i), rhoi, FluidMomentumSumT<real>(), real(0)};
+        Sum sum{*this, s.velocity(i), rhoi, FluidMomentumSumT<real>(), FluidMomentumSumT<real>(), real(0)};
         forEachNeighbour(s.grid, s.x, s.y, s.z, i, kernel.supportRadius(), sum);
-        const Vec3 a = momentum.total(sum.acc, s.p[i] / (rhoi * rhoi), Viscous ? visc.loadTau(i) : SymMat3());
+        const real Pi = s.p[i] / (rhoi * rhoi);
+        const Vec3 a = momentum.total(sum.acc, Pi, Viscous ? visc.loadTau(i) : SymMat3()) +
+                       StructurePair{momentum.artificialViscosity}.total(sum.structureAcc, Pi, SymMat3());
         ax[i] = a.x + gravity.x;
         ay[i] = a.y + gravity.y;
         az[i] = a.z + gravity.z;

@@ -93,12 +93,14 @@ public:
     std::size_t bytes() const
     {
         std::size_t b = offsets_.bytes() + partner_.bytes() + indexOfSlot_.bytes() + flag_.bytes() +
-                        scan_.bytes() + list_.bytes() + velocityGradient_.bytes() + deformationGradient_.bytes();
+                        scan_.bytes() + list_.bytes() + velocityGradient_.bytes() + deformationGradient_.bytes() +
+                        correction_.bytes();
         for (const auto* a : {&startStress_, &startStrain_, &startDisplacement_}) b += a->bytes();
         return b;
     }
     std::size_t springCount() const { return partner_.size(); }
     std::size_t solidCount() const { return count_; }
+    const CellIndex* list() const { return list_.data(); }  // the solid particles, after afterSort
     bool fracture() const { return fracture_; }
 
     // After the sort by cell: the solid list and the slot -> index map.
@@ -115,6 +117,7 @@ public:
         if (fracture_) startDisplacement_.resize(3 * count_);
         velocityGradient_.resize(9 * count_);
         if (settings_.solid.hourglassAlpha > 0) deformationGradient_.resize(9 * n);
+        if (settings_.solid.momentum == SolidMomentumForm::conservative) correction_.resize(9 * n);
     }
 
     void saveStart(DeviceFields<Exec>& f)
@@ -141,11 +144,14 @@ public:
         if (hourglass.control.alpha > real(0))
             Exec::forEach(count_, solidPasses::SolidDeformationGradient{list_.data(), state(f), springs(f), table_,
                                                                         kernel, hourglass});
+        const solidPasses::TensorField correction{correction_.size() ? correction_.data() : nullptr, f.count()};
+        if (correction.c)
+            Exec::forEach(count_, solidPasses::SolidCorrection{list_.data(), state(f), springs(f), kernel, correction});
         const solidPasses::SolidRates pass{
             list_.data(), state(f), springs(f), table_, kernel,
             ArtificialPressure::from(real(settings_.solid.gamma), kernel.valueAtZero(), kernel.value(dp)),
             real(settings_.solid.beta1), real(settings_.solid.beta2), g, traction, hourglass, dp, ax, ay, az, drho,
-            solidPasses::TensorField{velocityGradient_.data(), count_}};
+            solidPasses::TensorField{velocityGradient_.data(), count_}, correction};
         Exec::forEach(count_, pass);
     }
 
@@ -283,5 +289,6 @@ private:
     std::size_t count_ = 0;
     DeviceArray<real, Exec> startStress_, startStrain_, startDisplacement_, velocityGradient_;
     DeviceArray<real, Exec> deformationGradient_;  // particle-indexed, with hourglass control only
+    DeviceArray<real, Exec> correction_;           // B, particle-indexed, with the conservative momentum form only
 };
 }

@@ -163,11 +163,59 @@ struct SolidDeformationGradient
     }
 };
 
+// the springs of a corner particle of an intact lattice block
+inline constexpr int minIntactSprings = 7;
+
+// B_i = A_i^-1 of eq. (20) over the intact springs of i (f_ij = 0 drops a
+// spring from every sum); false, and B = 0, for a particle with fewer intact
+// springs than a cube corner has or whose springs no longer span 3D (a
+// fragment of a few particles, a ligament at a crack face): it has no
+// meaningful corrected gradient. With 1-3 springs left the crack-branching
+// plate (dp = 0.5 mm) got densities of 0.3-2.6 rho0 and runaway speeds, so
+// such a particle feels no solid forces (it moves on as a free fragment) and
+// keeps its density.
+template <class Springs>
+SPH_HD SPH_INLINE bool springCorrection(const SolidStateView& s, const Springs& springs, const WendlandC2& kernel,
+                                        std::size_t i, Mat3& B)
+{
+    const Vec3 xi = s.position(i);
+    Mat3 A;
+    int intact = 0;
+    springs.forEachIntactSpring(i, [&](std::size_t j, int) {
+        const Vec3 xij = xi - s.position(j);
+        A += correctionMatrixTerm(real(1), s.mass[j], s.rho[j], xij, kernel.gradient(xij));
+        ++intact;
+    });
+    const KernelGradientCorrection correction;
+    if (intact < minIntactSprings || !correction.invertible(A))
+    {
+        B = Mat3();
+        return false;
+    }
+    B = correction.invert(A);
+    return true;
+}
+
+// With the conservative momentum form: B_i of every solid particle
+// (particle-indexed), for its partners' sums.
+struct SolidCorrection
+{
+    const std::uint32_t* list;
+    SolidStateView s;
+    SpringNetworkView springs;
+    WendlandC2 kernel;
+    TensorField B;
+    SPH_HD void operator()(std::size_t k) const
+    {
+        const std::size_t i = list[k];
+        Mat3 Bi;
+        springCorrection(s, springs, kernel, i, Bi);
+        B.store(i, Bi);
+    }
+};
+
 struct SolidRates
 {
-    // the springs of a corner particle of an intact lattice block
-    static constexpr int minIntactSprings = 7;
-
     const std::uint32_t* list;
     SolidStateView s;
     SpringNetworkView springs;
@@ -181,6 +229,8 @@ struct SolidRates
     real dp;
     real *ax, *ay, *az, *drho;              // particle-indexed rates
     TensorField velocityGradient;           // l_i, list-indexed
+    TensorField correction;                 // B_j, particle-indexed (SolidCorrection); c = nullptr:
+                                            // the paper's form of eq. (22)
 
     SPH_HD void operator()(std::size_t k) const
     {
@@ -189,21 +239,8 @@ struct SolidRates
         const Vec3 xi = s.position(i), vi = s.velocity(i);
         const real rhoi = s.rho[i];
 
-        Mat3 A;  // eq. (20), intact springs only (f_ij = 0 drops a spring from every sum)
-        int intact = 0;
-        springs.forEachIntactSpring(i, [&](std::size_t j, int) {
-            const Vec3 xij = xi - s.position(j);
-            A += correctionMatrixTerm(real(1), s.mass[j], s.rho[j], xij, kernel.gradient(xij));
-            ++intact;
-        });
-        // A particle with fewer intact springs than a cube corner has, or whose
-        // springs no longer span 3D (a fragment of a few particles, a ligament at
-        // a crack face), has no meaningful corrected gradient: with 1-3 springs
-        // left the crack-branching plate (dp = 0.5 mm) got densities of 0.3-2.6
-        // rho0 and runaway speeds. Such a particle feels no solid forces (it
-        // moves on as a free fragment) and keeps its density.
-        const KernelGradientCorrection correction;
-        if (intact < minIntactSprings || !correction.invertible(A))
+        Mat3 B;
+        if (!springCorrection(s, springs, kernel, i, B))
         {
             const Vec3 a = gravity + traction.force(i) * (real(1) / s.mass[i]);
             ax[i] = a.x;
@@ -213,8 +250,6 @@ struct SolidRates
             velocityGradient.store(k, Mat3());
             return;
         }
-        const Mat3 B = correction.invert(A);
-
         const real pi = mat.pressure(rhoi);
         const SymMat3 sigmai = cauchyStress(s.S.load(i), pi);
         const ArtificialViscosity av = solidArtificialViscosity(mat, kernel.h, beta1, beta2);
@@ -234,7 +269,12 @@ struct SolidRates
             const real piij = viscous ? av(xij, vi - vj, rhoi, rhoj) : real(0);              // eq. (7)
             const real Pa = artificialPressure.gamma > real(0)
                                 ? artificialPressure(pi, rhoi, pj, rhoj, kernel.value(r)) : real(0);  // eq. (15)
-            acc += solidMomentumTerm(mj, sigmai, rhoi, cauchyStress(s.S.load(j), pj), rhoj, piij, Pa, fWhat);  // eq. (22)
+            const SymMat3 sigmaj = cauchyStress(s.S.load(j), pj);
+            if (correction.c)
+                acc += solidMomentumTermConservative(mj, sigmai, rhoi, sigmaj, rhoj, piij, Pa, fWhat,
+                                                     correctedGradient(correction.load(j), xij * kernel.gradientFactor(r)));
+            else
+                acc += solidMomentumTerm(mj, sigmai, rhoi, sigmaj, rhoj, piij, Pa, fWhat);  // eq. (22)
         });
         if (hourglass.control.alpha > real(0))
         {

@@ -32,12 +32,20 @@ struct Material
 
 // The pseudo-spring solid of the paper's section 3 (system/sphSchemes,
 // solid { type pseudoSpring; ... }): used when the case has solid particles.
+// How eq. (22) applies the kernel-gradient correction (solid/solidMomentum.H).
+enum class SolidMomentumForm
+{
+    paper,        // eq. (22) as printed: B_i on both stress terms of the pair
+    conservative  // each stress term with its own particle's B: pairwise antisymmetric
+};
+
 struct SolidScheme
 {
     double beta1 = 1.5, beta2 = 1.5;  // artificial viscosity between solid particles (paper: rubber gate)
     double gamma = 0.25;              // artificial pressure, eq. (15) (paper: 0.25)
     double springRadius = 1.8;        // pseudo-spring radius / dp (fracture/pseudoSpringNetwork.H)
     double hourglassAlpha = 0.05;     // hourglass control, not in the paper (solid/hourglassControl.H); 0: off
+    SolidMomentumForm momentum = SolidMomentumForm::paper;
 };
 
 struct SolverSettings

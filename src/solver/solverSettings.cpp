@@ -74,12 +74,19 @@ void readSolidScheme(const Dictionary& schemes, SolidScheme& s)
 {
     if (!schemes.found("solid")) return;
     const Dictionary& d = schemes.subDict("solid");
-    d.checkKeywords({"type", "artificialViscosity", "artificialPressure", "hourglassControl", "springRadius"});
+    d.checkKeywords({"type", "artificialViscosity", "artificialPressure", "hourglassControl", "springRadius", "momentum"});
     d.getChoice("type", {"pseudoSpring"});
     readCoefficients(d, "artificialViscosity", "monaghan", {{"beta1", &s.beta1, inf}, {"beta2", &s.beta2, inf}});
     readCoefficients(d, "artificialPressure", "monaghan", {{"gamma", &s.gamma, inf}});
     // alpha above ~0.25 makes the odd-even mode stiffer than the time step allows
     readCoefficients(d, "hourglassControl", "ganzenmueller", {{"alpha", &s.hourglassAlpha, 0.25}});
+    if (d.found("momentum"))
+    {
+        const Dictionary& m = d.subDict("momentum");
+        m.checkKeywords({"type"});
+        s.momentum = m.getChoice("type", {"paper", "conservative"}) == "paper" ? SolidMomentumForm::paper
+                                                                              : SolidMomentumForm::conservative;
+    }
     s.springRadius = d.getScalarOr("springRadius", s.springRadius);
     if (!(s.springRadius >= 1 && s.springRadius < 2.5))
         d.fail("springRadius", "springRadius (in dp) must be in [1, 2.5): at most 32 springs per particle");

@@ -2,6 +2,7 @@
 // Every loop is a functor launched through Exec::forEach, so the CPU and the
 // GPU run the same arithmetic.
 #pragma once
+#include "couplingPasses.H"
 #include "fluidRates.H"
 #include "integration/predictorCorrector.H"
 #include "particleEngine.H"
@@ -197,7 +198,13 @@ public:
                 real(settings.supportRadius()))
     {
         fields_.upload(initial);
-        if (hasSolidParticles(initial)) solid_.emplace(settings, fields_);
+        if (hasParticles(initial, ParticleKind::solid)) solid_.emplace(settings, fields_);
+        coupled_ = solid_ && weaklyCompressible() && hasParticles(initial, ParticleKind::fluid);
+        if (coupled_)
+        {
+            fields_.template add<real>(fieldName::structureAcceleration, 3);
+            fields_.template add<real>(fieldName::fluidForce, 3);
+        }
         resizeWorkArrays();
         const double margin = 1e-3 * settings.dp;
         box_ = {real(settings.domainMin.x - margin), real(settings.domainMin.y - margin),
@@ -218,8 +225,9 @@ public:
     {
         return fields_.deviceBytes() + grid_.deviceBytes() + start_.bytes() + velocityStart_.bytes() +
                densityStart_.bytes() + acceleration_.bytes() + densityRate_.bytes() + viscousStress_.bytes() +
-               noSlipVelocity_.bytes() + cellHasFluid_.bytes() + isFluid_.bytes() + nearWall_.bytes() +
-               offsets_.bytes() + fluidList_.bytes() + nearWallList_.bytes() + keep_.bytes() +
+               noSlipVelocity_.bytes() + cellHasFluid_.bytes() + isFluid_.bytes() + nearBoundary_.bytes() +
+               offsets_.bytes() + fluidList_.bytes() + nearBoundaryList_.bytes() + keep_.bytes() +
+               structurePressure_.bytes() + structureDensity_.bytes() + structureMass_.bytes() +
                (solid_ ? solid_->bytes() : 0);
     }
 
@@ -310,6 +318,8 @@ private:
             viscousStress_.resize(6 * n);
             noSlipVelocity_.resize(3 * n);
         }
+        if (coupled_)
+            for (auto* a : {&structurePressure_, &structureDensity_, &structureMass_}) a->resize(n);
     }
 
     // The fused health reduction over the current state (one pass, one small
@@ -409,12 +419,17 @@ private:
 
     fluidPasses::StateView stateView(const engineDetail::MotionView& m)
     {
+        fluidPasses::StructureBoundaryView structure{};
+        if (coupled_)
+            structure = {structurePressure_.data(), structureDensity_.data(), structureMass_.data(),
+                         fields_.template get<real>(fieldName::structureAcceleration), fields_.count()};
         return {grid_.view(), m.x, m.y, m.z, m.vx, m.vy, m.vz, fields_.template get<real>(fieldName::mass), m.rho,
-                fields_.template get<real>(fieldName::pressure), m.kind};
+                fields_.template get<real>(fieldName::pressure), m.kind, structure};
     }
 
-    // After the sort: the fluid list and the list of walls with fluid around
-    // them (fluidRates.H), and the state of everything that no pass visits.
+    // After the sort: the fluid list and the list of walls and structure
+    // particles with fluid around them (fluidRates.H), and the state of
+    // everything that no pass visits.
     void selectParticles(const engineDetail::MotionView& m, const engineDetail::RateView& r)
     {
         using namespace fluidPasses;
@@ -422,20 +437,23 @@ private:
             const std::size_t n = fields_.count();
             const GridView grid = grid_.view();
             cellHasFluid_.resize(grid_.cellCount());
-            for (auto* a : {&isFluid_, &nearWall_}) a->resize(n);
+            for (auto* a : {&isFluid_, &nearBoundary_}) a->resize(n);
             Exec::forEach(grid_.cellCount(), MarkFluidCells{grid, m.kind, cellHasFluid_.data()});
             Exec::forEach(n, SelectParticles{grid, m.x, m.y, m.z, m.kind, cellHasFluid_.data(), isFluid_.data(),
-                                             nearWall_.data()});
+                                             nearBoundary_.data()});
             fluidCount_ = flaggedIndices(isFluid_, offsets_, fluidList_);
-            nearWallCount_ = flaggedIndices(nearWall_, offsets_, nearWallList_);
-            Exec::forEach(n, ResetNonFluid{stateView(m), nearWall_.data(), real(settings_.fluid().rho0),
+            nearBoundaryCount_ = flaggedIndices(nearBoundary_, offsets_, nearBoundaryList_);
+            Exec::forEach(n, ResetNonFluid{stateView(m), nearBoundary_.data(), real(settings_.fluid().rho0),
                                            settings_.viscous ? noSlipVelocity_.data() : nullptr, n, r.ax, r.ay,
                                            r.az, r.drho});
         });
     }
 
-    // rates of the current (start or predicted) state at time t: the fluid's
-    // (or free fall), then the solid's, which overwrite those of solid particles
+    // rates of the current (start or predicted) state at time t. Without the
+    // weakly compressible fluid: free fall, then the solid's rates overwrite
+    // those of solid particles. With it: the solid's rates first (solid
+    // particles only), then the fluid's (fluid particles only), which in a
+    // coupled scene add the water's force to the structure (eq. 24).
     void evaluateRates(const engineDetail::MotionView& m, const engineDetail::RateView& r, double t)
     {
         const Vec3T<double>& g = settings_.gravity;
@@ -443,21 +461,21 @@ private:
             timed("rates", [&] {
                 Exec::forEach(fields_.count(), engineDetail::GravityRates{m.kind, r, real(g.x), real(g.y), real(g.z)});
             });
-        else
+        if (solid_) timed("solidRates", [&] { solid_->rates(fields_, r.ax, r.ay, r.az, r.drho, t); });
+        if (weaklyCompressible())
             switch (settings_.densityDiffusion)
             {
                 case DensityDiffusion::none: fluidRates<DensityDiffusion::none>(m, r); break;
                 case DensityDiffusion::molteniColagrossi: fluidRates<DensityDiffusion::molteniColagrossi>(m, r); break;
                 case DensityDiffusion::fourtakas: fluidRates<DensityDiffusion::fourtakas>(m, r); break;
             }
-        if (solid_) timed("solidRates", [&] { solid_->rates(fields_, r.ax, r.ay, r.az, r.drho, t); });
     }
 
-    static bool hasSolidParticles(const ParticleFields& initial)
+    static bool hasParticles(const ParticleFields& initial, ParticleKind k)
     {
         const std::int8_t* kind = initial.get<std::int8_t>(fieldName::kind);
         for (std::size_t i = 0; i < initial.count(); ++i)
-            if (kind[i] == std::int8_t(ParticleKind::solid)) return true;
+            if (kind[i] == std::int8_t(k)) return true;
         return false;
     }
 
@@ -487,17 +505,17 @@ private:
         const Vec3 g(real(settings_.gravity.x), real(settings_.gravity.y), real(settings_.gravity.z));
         const StateView s = stateView(m);
         const ViscousView visc{viscousStress_.data(), noSlipVelocity_.data(), n};
-        const std::size_t nFluid = fluidCount_, nWall = nearWallCount_;
+        const std::size_t nFluid = fluidCount_, nWall = nearBoundaryCount_;
         timed("equationOfState", [&] { Exec::forEach(n, FluidEos{s, eos}); });
         timed("wallExtrapolation", [&] {
             const WallExtrapolation pass{s, kernel, GeneralizedWall{eos, g}, Viscous ? visc.noSlip : nullptr, n};
-            Exec::forEach(nWall, OverList<WallExtrapolation>{nearWallList_.data(), pass});
+            Exec::forEach(nWall, OverList<WallExtrapolation>{nearBoundaryList_.data(), pass});
         });
         if constexpr (Viscous)
             timed("velocityGradient", [&] {
                 const VelocityGradient pass{s, visc, kernel, real(water.mu)};
                 Exec::forEach(nFluid, OverList<VelocityGradient>{fluidList_.data(), pass});
-                Exec::forEach(nWall, OverList<VelocityGradient>{nearWallList_.data(), pass});
+                Exec::forEach(nWall, OverList<VelocityGradient>{nearBoundaryList_.data(), pass});
             });
         const ContinuityPair<Diffusion> continuity(eos, kernel.h, real(settings_.delta), g);
         const FluidMomentumPairT<real, ArtificialVisc, Viscous> momentum{
@@ -507,6 +525,16 @@ private:
             const Pass pass{s, visc, kernel, continuity, momentum, g, r.ax, r.ay, r.az, r.drho};
             Exec::forEach(nFluid, OverList<Pass>{fluidList_.data(), pass});
         });
+        if (coupled_)
+            timed("structureLoads", [&] {
+                const std::size_t n = fields_.count();
+                const StructureLoads<ArtificialVisc> pass{
+                    s, kernel, typename StructureLoads<ArtificialVisc>::Pair{momentum.artificialViscosity},
+                    solid_->list(), nearBoundary_.data(), fields_.template get<std::int32_t>(fieldName::tag),
+                    r.ax, r.ay, r.az, fields_.template get<real>(fieldName::fluidForce),
+                    fields_.template get<real>(fieldName::structureAcceleration), n};
+                Exec::forEach(solid_->solidCount(), pass);
+            });
     }
 
     template <class F> void timed(const char* stage, F&& f)
@@ -526,8 +554,11 @@ private:
     DeviceArray<real, Exec> viscousStress_, noSlipVelocity_;  // only with the viscous term
     // the particles the fluid passes visit (selectParticles)
     DeviceArray<std::uint8_t, Exec> cellHasFluid_;
-    DeviceArray<CellIndex, Exec> isFluid_, nearWall_, offsets_, fluidList_, nearWallList_;
-    std::size_t fluidCount_ = 0, nearWallCount_ = 0;
+    DeviceArray<CellIndex, Exec> isFluid_, nearBoundary_, offsets_, fluidList_, nearBoundaryList_;
+    // the boundary state of structure particles seen by the water (coupled scenes only)
+    bool coupled_ = false;
+    DeviceArray<real, Exec> structurePressure_, structureDensity_, structureMass_;
+    std::size_t fluidCount_ = 0, nearBoundaryCount_ = 0;
     // health check and removal (ParticleEngine::step's rule)
     engineDetail::DomainBox box_{};
     double speedLimit_ = 0, densityLow_ = 0, densityHigh_ = 0;

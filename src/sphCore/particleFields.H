@@ -114,6 +114,9 @@ inline constexpr const char* springSlot = "springSlot";                // int32,
 inline constexpr const char* displacement = "displacement";            // real x3, u = x - X (with fracture)
 inline constexpr const char* brokenSpringMask = "brokenSpringMask";    // int32, bit k: k-th spring broken (fracture)
 inline constexpr const char* damage = "damage";                        // real, D_i = broken / all springs (fracture)
+// fields of structure particles in scenes with water (solver/couplingPasses.H)
+inline constexpr const char* fluidForce = "fluidForce";                        // real x3, force of the water, eq. (24) [N]
+inline constexpr const char* structureAcceleration = "structureAcceleration";  // real x3, a_a of eq. (9) [m/s^2]
 }
 
 // Bit flags in the "tag" field.

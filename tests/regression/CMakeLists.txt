@@ -9,6 +9,7 @@ sph_add_gtest(regressionTests
     damBreakFrontTest.cpp
     timeStepRefusalTest.cpp
     crackBranchingTest.cpp
+    couplingTest.cpp
   LIBS sphCaseIO sphDictionary
   LABELS regression
   TIMEOUT 400)

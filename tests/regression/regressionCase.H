@@ -11,6 +11,9 @@ namespace sph::regression
 // logs) to a new temporary folder named after tag; returns its path.
 std::string copyTutorial(const std::string& tutorial, const std::string& tag);
 
+// The same for the test cases of tests/regression/cases/<name>.
+std::string copyTestCase(const std::string& name, const std::string& tag);
+
 // Sets entry key (scoped "a/b") of the dictionary file to valueText, editing
 // only that entry's text as sphDictionary -set does: entries that use it
 // through $variables or #eval (e.g. everything built from dp) follow it.

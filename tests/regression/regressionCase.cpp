@@ -15,14 +15,26 @@ namespace fs = std::filesystem;
 
 namespace sph::regression
 {
-std::string copyTutorial(const std::string& tutorial, const std::string& tag)
+namespace
 {
-    const fs::path source = fs::path(SPH_SOURCE_DIR) / "tutorials" / tutorial;
+std::string copyCase(const fs::path& source, const std::string& tag)
+{
     const fs::path target = fs::temp_directory_path() / ("sphRegression-" + tag + "-" + std::to_string(getpid()));
     fs::remove_all(target);
     fs::create_directories(target);
     for (const char* part : {"system", "constant"}) fs::copy(source / part, target / part, fs::copy_options::recursive);
     return target.string();
+}
+}
+
+std::string copyTutorial(const std::string& tutorial, const std::string& tag)
+{
+    return copyCase(fs::path(SPH_SOURCE_DIR) / "tutorials" / tutorial, tag);
+}
+
+std::string copyTestCase(const std::string& name, const std::string& tag)
+{
+    return copyCase(fs::path(SPH_SOURCE_DIR) / "tests" / "regression" / "cases" / name, tag);
 }
 
 void setEntry(const std::string& dictFile, const std::string& key, const std::string& valueText)

@@ -53,6 +53,27 @@ TEST(ValueRms, interpolatesTheSampledValueAtTheReferenceX)
     EXPECT_NEAR(r.max, 1, 1e-12);
 }
 
+TEST(PeakValue, largestSampleOfEachCurveInTheWindow)
+{
+    // sampled: peak 4 at x = 2 (the 9 at x = 3 is outside maxX = 2.5); reference:
+    // peak 5 at x = 1.5 (the 7 at x = 2.6 is outside too)
+    const Curve ref{{0, 1.5, 2, 2.6}, {0, 5, 3, 7}};
+    PointFilter f;
+    f.maxX = 2.5;
+    const MetricResult r = peakValue(parabola(), ref, f);
+    ASSERT_EQ(r.values.size(), 6u);
+    EXPECT_EQ(r.values[0].first, "peak");
+    EXPECT_DOUBLE_EQ(r.values[0].second, 4);
+    EXPECT_DOUBLE_EQ(r.values[1].second, 2);
+    EXPECT_DOUBLE_EQ(r.values[2].second, 5);
+    EXPECT_DOUBLE_EQ(r.values[3].second, 1.5);
+    EXPECT_DOUBLE_EQ(r.values[4].second, -0.2);
+    EXPECT_DOUBLE_EQ(r.values[5].second, 0.5);
+    EXPECT_EQ(r.n, 3u);  // x = 0, 1, 2 (the NaN sample dropped)
+    const MetricSpec m = readMetricSpec(Dictionary::parseString("type peak; maxX 2.5;"));
+    EXPECT_EQ(m.function(parabola(), ref, m.filter).values[0].second, 4);
+}
+
 TEST(ErrorMetric, selectedByTypeWithFiltersAndText)
 {
     const MetricSpec m = readMetricSpec(Dictionary::parseString("type valueRms; minX 2; maxX 3.5;"));
@@ -63,7 +84,7 @@ TEST(ErrorMetric, selectedByTypeWithFiltersAndText)
     EXPECT_EQ(metricText(r), "rms 1 max 1 n 1 missed 0");
 
     const std::string e = errorOf([] { readMetricSpec(Dictionary::parseString("type arrivalTime;")); });
-    EXPECT_NE(e.find("valid choices: arrivalTimeRms oscillationPeriod valueRms"), std::string::npos) << e;
+    EXPECT_NE(e.find("valid choices: arrivalTimeRms oscillationPeriod peak valueRms"), std::string::npos) << e;
     const std::string k = errorOf([] { readMetricSpec(Dictionary::parseString("type valueRms; minYY 1;")); });
     EXPECT_NE(k.find("did you mean 'minY'"), std::string::npos) << k;
 }

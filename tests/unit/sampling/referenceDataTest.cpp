@@ -17,6 +17,25 @@ TEST(ReferenceCsv, readsColumnsSkippingCommentsAndEmptyCells)
     EXPECT_EQ(all.x.size(), 3u);
 }
 
+// a file with a text column that tells the rows apart (the Antoci gate file:
+// component,t_s,disp_m with component x or y)
+TEST(ReferenceCsv, selectKeepsTheRowsWhoseTextCellMatches)
+{
+    ScratchDirectory dir("referenceCsvSelect");
+    writeFile(dir, "gate.csv", "component,t_s,disp_m\nx,0.0,0.001\nx,0.04,0.013\ny,0.0,-0.0003\ny,0.04,0.0006\n");
+    const Curve x = readReferenceCsv(dir / "gate.csv", "t_s", "disp_m", {}, {{"component", "x"}});
+    EXPECT_EQ(x.x, (std::vector<double>{0.0, 0.04}));
+    EXPECT_EQ(x.y, (std::vector<double>{0.001, 0.013}));
+    const Curve y = readReferenceCsv(dir / "gate.csv", "t_s", "disp_m", {}, {{"component", "y"}});
+    EXPECT_EQ(y.y, (std::vector<double>{-0.0003, 0.0006}));
+    const std::string e = errorOf([&] { readReferenceCsv(dir / "gate.csv", "t_s", "disp_m", {}, {{"part", "x"}}); });
+    EXPECT_NE(e.find("no column 'part' to select rows by"), std::string::npos) << e;
+    const ReferenceSpec spec = readReferenceSpec(
+        Dictionary::parseString("file gate.csv; xColumn t_s; yColumn disp_m; select { component y; }"), dir / "");
+    ASSERT_EQ(spec.select.size(), 1u);
+    EXPECT_EQ(spec.select[0], (std::pair<std::string, std::string>("component", "y")));
+}
+
 TEST(ReferenceCsv, malformedLinesAreErrorsAtFileAndLine)
 {
     ScratchDirectory dir("referenceCsvBad");

@@ -216,10 +216,15 @@ TEST(SolidEngine, PrestressRotatesWithTheBody)
 // with hourglass control, artificial viscosity and artificial pressure off,
 // 3.0e-2, so it is the corrected gradient's asymmetry). The bound below
 // guards against a regression beyond that.
-TEST(SolidEngine, FreeBodyConservesLinearMomentumUpToTheGradientCorrection)
+namespace
+{
+// |P - P0| / sum m |v0| after 100 steps of a free cube with a random smooth
+// velocity field, for the given form of eq. (22)
+double freeBodyMomentumDrift(SolidMomentumForm form)
 {
     const Material m = rubber;
-    const SolverSettings s = cubeSettings(m);
+    SolverSettings s = cubeSettings(m);
+    s.solid.momentum = form;
     ParticleFields f = centredCube(8, m.rho0);
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> u(-1, 1);
@@ -238,13 +243,27 @@ TEST(SolidEngine, FreeBodyConservesLinearMomentumUpToTheGradientCorrection)
     }
     const Momenta before = momenta(f);
     auto engine = runSteps(s, f, solidTimeStep(s), 100);
-    ASSERT_FALSE(engine->fault());
+    EXPECT_FALSE(engine->fault());
     const Momenta after = momenta(downloadById(*engine));
     const double drift = norm(after.linear - before.linear) / before.momentumScale;
-    std::printf("momentum: |P0|/sum m|v0| %.3g, |P - P0|/sum m|v0| %.3g, |L - L0|/|L0| %.3g\n",
-                norm(before.linear) / before.momentumScale, drift,
-                norm(after.angular - before.angular) / norm(before.angular));
-    EXPECT_LT(drift, 5e-2);
+    std::printf("momentum (%s form): |P0|/sum m|v0| %.3g, |P - P0|/sum m|v0| %.3g, |L - L0|/|L0| %.3g\n",
+                form == SolidMomentumForm::paper ? "paper" : "conservative", norm(before.linear) / before.momentumScale,
+                drift, norm(after.angular - before.angular) / norm(before.angular));
+    return drift;
+}
+}
+
+// The paper's form of eq. (22) (B_i on both stress terms): a drift of
+// 2.9e-2 (measured), inherent where B_i != B_j (the cube's surface).
+TEST(SolidEngine, FreeBodyConservesLinearMomentumUpToTheGradientCorrection)
+{
+    EXPECT_LT(freeBodyMomentumDrift(SolidMomentumForm::paper), 5e-2);
+}
+
+// The conservative form is pairwise antisymmetric: round-off only (FP32).
+TEST(SolidEngine, ConservativeMomentumFormConservesLinearMomentum)
+{
+    EXPECT_LT(freeBodyMomentumDrift(SolidMomentumForm::conservative), sizeof(real) == 4 ? 1e-4 : 1e-10);
 }
 
 // 4. Uniaxial bar under a slowly ramped end traction: 4x4 particles in

@@ -1,0 +1,171 @@
+// The fluid-structure coupling of the paper's section 4 on small cases of
+// tests/regression/cases, run with the real executables:
+//   submergedBlock  a block held fixed under water at rest must feel
+//                   Archimedes' force rho g V (within 2 %);
+//   elasticLayer    a water column at rest on an elastic layer: the water
+//                   stays at rest and the layer's top sinks by its static
+//                   compression.
+#include "regressionCase.H"
+#include "caseIO/stateFile.H"
+#include "caseIO/timeDirectories.H"
+#include "sphCore/hostDevice.H"
+#include "sphCore/particleFields.H"
+#include "sphCore/particleKind.H"
+#include <gtest/gtest.h>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+using namespace sph;
+using namespace sph::regression;
+
+namespace
+{
+constexpr double rhoWater = 1000, g = 9.81;
+
+// the written states after t = 0, in time order
+std::vector<std::pair<double, ParticleFields>> writtenStates(const std::string& caseDir)
+{
+    std::vector<std::pair<double, ParticleFields>> states;
+    for (const auto& [t, name] : listTimes(caseDir))
+        if (t > 0) states.emplace_back(t, readState(stateFilePath(caseDir, name)));
+    return states;
+}
+
+std::string solvedCase(const std::string& name)
+{
+    const std::string c = copyTestCase(name, name);
+    const RunResult b = runOnCase(SPH_BLOCKPARTICLES_EXE, c);
+    EXPECT_EQ(b.exitCode, 0) << b.output;
+    const RunResult r = runOnCase(SPH_SPHFSIFOAM_EXE, c, "-device cpu");
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    return c;
+}
+}
+
+// tests/regression/cases/submergedBlock: a block 0.04 x 0.04 x 0.03 m (8 x 8 x 6
+// particles, twice as dense as water) clamped whole, its top 0.04 m under the
+// surface of water at rest, water on all its sides. The sum of the fluidForce
+// field over the block is the water's force, eq. (24). Measured (FP32, dp =
+// 5 mm, h = 1.5 dp), states every 0.01 s to 0.1 s: F_z = 0.4660-0.4750 N
+// against rho g V = 0.4709 N (mean +0.1 %), |F_x|, |F_y| < 1e-4 N. The bounds:
+// the mean within 2 % (the target), each state within 3 % (the
+// column's acoustic ringing), the horizontal force below 1 % of rho g V. With
+// the structure's own mass in eqs. (23)-(24) instead of rho_a V_a the force
+// would be twice as large; with a wrong sign it would point down.
+TEST(Coupling, SubmergedBlockFeelsArchimedesForce)
+{
+    const std::string c = solvedCase("submergedBlock");
+    const double V = 0.04 * 0.04 * 0.03, archimedes = rhoWater * g * V;
+    double sum = 0;
+    int states = 0;
+    for (const auto& [t, s] : writtenStates(c))
+    {
+        const std::size_t n = s.count();
+        ASSERT_TRUE(s.has(fieldName::fluidForce));
+        const real* F = s.get<real>(fieldName::fluidForce);
+        const std::int8_t* kind = s.get<std::int8_t>(fieldName::kind);
+        double Fx = 0, Fy = 0, Fz = 0;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (kind[i] != std::int8_t(ParticleKind::solid)) continue;
+            Fx += F[i];
+            Fy += F[n + i];
+            Fz += F[2 * n + i];
+        }
+        std::printf("t %.3f  F (%.4g %.4g %.5g) N, rho g V %.5g N\n", t, Fx, Fy, Fz, archimedes);
+        EXPECT_NEAR(Fz, archimedes, 0.03 * archimedes) << "t = " << t;
+        EXPECT_LT(std::hypot(Fx, Fy), 0.01 * archimedes) << "t = " << t;
+        sum += Fz;
+        ++states;
+    }
+    ASSERT_GE(states, 5);
+    EXPECT_NEAR(sum / states, archimedes, 0.02 * archimedes);
+    std::filesystem::remove_all(c);
+}
+
+namespace
+{
+struct LayerResult
+{
+    double topSink = 0;    // mean z-displacement of the layer's top particles, averaged over the states
+    double analytic = 0;   // the static value there
+    double fluidSpeed = 0; // largest water speed of the last state
+};
+
+// tests/regression/cases/elasticLayer with the given form of eq. (22)
+LayerResult elasticLayer(const std::string& momentumForm)
+{
+    const std::string c = copyTestCase("elasticLayer", "elasticLayer-" + momentumForm);
+    // merged into the solid dictionary of the defaults the file includes
+    std::ofstream(c + "/system/sphSchemes", std::ios::app) << "\nsolid { momentum { type " << momentumForm << "; } }\n";
+    const RunResult b = runOnCase(SPH_BLOCKPARTICLES_EXE, c);
+    EXPECT_EQ(b.exitCode, 0) << b.output;
+    const RunResult r = runOnCase(SPH_SPHFSIFOAM_EXE, c, "-device cpu");
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    // uniaxial stress (nu = 0) under the water's pressure p = rho_w g H and the
+    // layer's own weight, fixed at z = 0 (the clamped part below):
+    //   u_z(z) = -[p z + rho_s g (T z - z^2 / 2)] / E
+    constexpr double dp = 0.005, H = 0.1, T = 0.02, E = 2e5, rhoLayer = 1000;
+    const double zTop = T - dp / 2;
+    LayerResult res;
+    res.analytic = -(rhoWater * g * H * zTop + rhoLayer * g * (T * zTop - zTop * zTop / 2)) / E;
+    int states = 0;
+    for (const auto& [t, s] : writtenStates(c))
+    {
+        if (t < 0.03 - 1e-9) continue;  // the first ringing of the sudden load
+        const std::size_t n = s.count();
+        const real* x = s.get<real>(fieldName::position);
+        const real* X = s.get<real>(fieldName::referencePosition);
+        const real* v = s.get<real>(fieldName::velocity);
+        const std::int8_t* kind = s.get<std::int8_t>(fieldName::kind);
+        double sum = 0, speed = 0;
+        int count = 0;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (kind[i] == std::int8_t(ParticleKind::fluid))
+                speed = std::max(speed, std::sqrt(double(v[i]) * v[i] + double(v[n + i]) * v[n + i] +
+                                                  double(v[2 * n + i]) * v[2 * n + i]));
+            if (kind[i] != std::int8_t(ParticleKind::solid) || std::abs(X[2 * n + i] - zTop) > 1e-3 * dp) continue;
+            // the middle of the layer, more than 2h from the side walls
+            if (X[i] < 0.03 || X[i] > 0.07 || X[n + i] < 0.02 || X[n + i] > 0.04) continue;
+            sum += x[2 * n + i] - X[2 * n + i];
+            ++count;
+        }
+        EXPECT_EQ(count, 32) << "t = " << t;
+        res.topSink += sum / count;
+        res.fluidSpeed = speed;
+        ++states;
+    }
+    EXPECT_GE(states, 5);
+    res.topSink /= states;
+    std::printf("momentum %s: top of the layer sinks %.4g m, static value %.4g m (ratio %.3f); water speed %.3g m/s\n",
+                momentumForm.c_str(), res.topSink, res.analytic, res.topSink / res.analytic, res.fluidSpeed);
+    std::filesystem::remove_all(c);
+    return res;
+}
+}
+
+// tests/regression/cases/elasticLayer: water 0.1 m deep on a layer 0.02 m
+// thick (4 particles, E = 2e5 Pa, nu = 0), states every 0.01 s from 0.03 to
+// 0.1 s. The water must stay at rest (below 2 % of sqrt(g H) = 1 m/s) and the
+// layer's top sink by the static compression. Measured (FP32, dp = 5 mm):
+//   momentum conservative: 1.14 x the static value (the odd-even ripple of
+//     the layers' strains and the soft junction with the clamped part);
+//   momentum paper (eq. 22 with B_i on both stress terms, the default): 0.69 x.
+//     The paper's form is not momentum conserving where B_i != B_j: at the
+//     loaded surface part of the water's load is lost (solid/solidMomentum.H).
+// The bounds: 0.85-1.3 for the conservative form, 0.55-0.85 for the paper's
+// (a load that is not transmitted at all, or twice, fails both).
+TEST(Coupling, ElasticLayerUnderWaterSinksByItsStaticCompression)
+{
+    const LayerResult conservative = elasticLayer("conservative");
+    EXPECT_GT(conservative.topSink / conservative.analytic, 0.85);
+    EXPECT_LT(conservative.topSink / conservative.analytic, 1.3);
+    EXPECT_LT(conservative.fluidSpeed, 0.02);
+    const LayerResult paper = elasticLayer("paper");
+    EXPECT_GT(paper.topSink / paper.analytic, 0.55);
+    EXPECT_LT(paper.topSink / paper.analytic, 0.85);
+    EXPECT_LT(paper.fluidSpeed, 0.02);
+}
