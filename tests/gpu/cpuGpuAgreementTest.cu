@@ -2,7 +2,9 @@
 // state by the same steps; the states are compared particle by particle
 // (matched by id). The cases are prepared by bin/gpuCheck (blockParticles on
 // tutorials/damBreak3D and on tutorials/crackBranching3D at dp = 1 mm) and
-// named by SPH_AGREEMENT_CASE and SPH_SOLID_AGREEMENT_CASE.
+// named by SPH_AGREEMENT_CASE and SPH_SOLID_AGREEMENT_CASE; the coupled scene
+// is built in the test (tests/unit/solver/couplingScene.H).
+#include "../unit/solver/couplingScene.H"
 #include "caseIO/stateFile.H"
 #include "caseIO/timeDirectories.H"
 #include "solver/particleEngine.H"
@@ -77,13 +79,11 @@ struct Agreement
     std::size_t particles;
 };
 
-// both backends from the case's time 0, `steps` steps of deltaT (0: the case's)
-Agreement advanceBoth(const std::string& caseDir, int steps, double deltaT = 0)
+// both backends from the same initial state, `steps` steps of deltaT
+Agreement advanceBoth(const SolverSettings& settings, const ParticleFields& initial, int steps, double deltaT)
 {
-    const SolverSettings settings = readSolverSettings(caseDir);
-    TimeControl tc = TimeControl::read(caseDir);
-    if (deltaT > 0) tc.deltaT = deltaT;
-    const ParticleFields initial = readState(stateFilePath(caseDir, "0"));
+    TimeControl tc;
+    tc.deltaT = deltaT;
     auto cpu = makeHostEngine(settings, initial);
     auto gpu = makeCudaEngine(settings, initial);
     for (int k = 0; k < steps; ++k)
@@ -100,6 +100,13 @@ Agreement advanceBoth(const std::string& caseDir, int steps, double deltaT = 0)
     const double rho0 = settings.fluidMaterial >= 0 ? settings.fluid().rho0 : settings.materials.front().rho0;
     std::printf("CPU vs GPU after %d steps of %g s, %zu particles\n", steps, tc.deltaT, a.count());
     return {compare(a, b), std::max(cpu->maxSpeed(), 1e-12), settings.dp, rho0, a.count()};
+}
+
+// the same from a case's time 0, `steps` steps of deltaT (0: the case's)
+Agreement advanceBoth(const std::string& caseDir, int steps, double deltaT = 0)
+{
+    const double dt = deltaT > 0 ? deltaT : TimeControl::read(caseDir).deltaT;
+    return advanceBoth(readSolverSettings(caseDir), readState(stateFilePath(caseDir, "0")), steps, dt);
 }
 
 // prints and checks the motion: positions to dpTolerance dp, velocities to
@@ -141,4 +148,19 @@ TEST(Gpu, FracturingSolidCpuAndGpuAgree)
     EXPECT_LT(d.stress / d.maxStress, 2e-2);
     EXPECT_GT(d.brokenA, 0);  // the crack has started
     EXPECT_LE(std::abs(d.brokenA - d.brokenB), std::max<long>(4, d.brokenA / 50));
+}
+
+// Water and structure (section 4): the water block thrown at a structure
+// block with its own stiffness (E = 1e5 Pa, the default solid scheme), 100
+// steps through the impact
+TEST(Gpu, CoupledWaterAndStructureCpuAndGpuAgree)
+{
+    using namespace sph::test::coupling;
+    SolverSettings s = coupledSettings();
+    s.materials[1].E = 1e5;
+    s.solid = SolidScheme{};
+    const double dt = 0.25 * s.h() / std::max(c0, s.maxSolidWaveSpeed());
+    const Agreement r = advanceBoth(s, waterAndStructure(), 100, dt);
+    expectSameMotion(r, 1e-3, 1e-2);
+    EXPECT_LT(r.d.density / r.rho0, 1e-4);
 }
