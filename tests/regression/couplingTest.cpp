@@ -158,14 +158,18 @@ LayerResult elasticLayer(const std::string& momentumForm)
 //     loaded surface part of the water's load is lost (solid/solidMomentum.H).
 // The bounds: 0.85-1.3 for the conservative form, 0.55-0.85 for the paper's
 // (a load that is not transmitted at all, or twice, fails both).
-TEST(Coupling, ElasticLayerUnderWaterSinksByItsStaticCompression)
+TEST(Coupling, ElasticLayerUnderWaterSinksByItsStaticCompressionConservativeForm)
 {
-    const LayerResult conservative = elasticLayer("conservative");
-    EXPECT_GT(conservative.topSink / conservative.analytic, 0.85);
-    EXPECT_LT(conservative.topSink / conservative.analytic, 1.3);
-    EXPECT_LT(conservative.fluidSpeed, 0.02);
-    const LayerResult paper = elasticLayer("paper");
-    EXPECT_GT(paper.topSink / paper.analytic, 0.55);
-    EXPECT_LT(paper.topSink / paper.analytic, 0.85);
-    EXPECT_LT(paper.fluidSpeed, 0.02);
+    const LayerResult r = elasticLayer("conservative");
+    EXPECT_GT(r.topSink / r.analytic, 0.85);
+    EXPECT_LT(r.topSink / r.analytic, 1.3);
+    EXPECT_LT(r.fluidSpeed, 0.02);
+}
+
+TEST(Coupling, ElasticLayerUnderWaterLosesPartOfTheLoadWithThePapersForm)
+{
+    const LayerResult r = elasticLayer("paper");
+    EXPECT_GT(r.topSink / r.analytic, 0.55);
+    EXPECT_LT(r.topSink / r.analytic, 0.85);
+    EXPECT_LT(r.fluidSpeed, 0.02);
 }
