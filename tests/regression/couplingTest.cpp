@@ -46,7 +46,8 @@ std::string solvedCase(const std::string& name)
 
 // tests/regression/cases/submergedBlock: a block 0.04 x 0.04 x 0.03 m (8 x 8 x 6
 // particles, twice as dense as water) clamped whole, its top 0.04 m under the
-// surface of water at rest, water on all its sides. The sum of the fluidForce
+// surface of water at rest, water on all its sides; no water particle may get
+// into it. The sum of the fluidForce
 // field over the block is the water's force, eq. (24). Measured (FP32, dp =
 // 5 mm, h = 1.5 dp), states every 0.01 s to 0.1 s: F_z = 0.4660-0.4750 N
 // against rho g V = 0.4709 N (mean +0.1 %), |F_x|, |F_y| < 1e-4 N. The bounds:
@@ -65,10 +66,15 @@ TEST(Coupling, SubmergedBlockFeelsArchimedesForce)
         const std::size_t n = s.count();
         ASSERT_TRUE(s.has(fieldName::fluidForce));
         const real* F = s.get<real>(fieldName::fluidForce);
+        const real* x = s.get<real>(fieldName::position);
         const std::int8_t* kind = s.get<std::int8_t>(fieldName::kind);
         double Fx = 0, Fy = 0, Fz = 0;
+        int inside = 0;  // water particles in the block (its box less half a spacing)
         for (std::size_t i = 0; i < n; ++i)
         {
+            if (kind[i] == std::int8_t(ParticleKind::fluid))
+                inside += x[i] > 0.0325 && x[i] < 0.0675 && x[n + i] > 0.0225 && x[n + i] < 0.0575 &&
+                          x[2 * n + i] > 0.0325 && x[2 * n + i] < 0.0575;
             if (kind[i] != std::int8_t(ParticleKind::solid)) continue;
             Fx += F[i];
             Fy += F[n + i];
@@ -77,6 +83,7 @@ TEST(Coupling, SubmergedBlockFeelsArchimedesForce)
         std::printf("t %.3f  F (%.4g %.4g %.5g) N, rho g V %.5g N\n", t, Fx, Fy, Fz, archimedes);
         EXPECT_NEAR(Fz, archimedes, 0.03 * archimedes) << "t = " << t;
         EXPECT_LT(std::hypot(Fx, Fy), 0.01 * archimedes) << "t = " << t;
+        EXPECT_EQ(inside, 0) << "water particles inside the block at t = " << t;
         sum += Fz;
         ++states;
     }
@@ -125,8 +132,11 @@ LayerResult elasticLayer(const std::string& momentumForm)
         for (std::size_t i = 0; i < n; ++i)
         {
             if (kind[i] == std::int8_t(ParticleKind::fluid))
+            {
                 speed = std::max(speed, std::sqrt(double(v[i]) * v[i] + double(v[n + i]) * v[n + i] +
                                                   double(v[2 * n + i]) * v[2 * n + i]));
+                EXPECT_GT(x[2 * n + i], T - dp / 2) << "a water particle went into the layer at t = " << t;
+            }
             if (kind[i] != std::int8_t(ParticleKind::solid) || std::abs(X[2 * n + i] - zTop) > 1e-3 * dp) continue;
             // the middle of the layer, more than 2h from the side walls
             if (X[i] < 0.03 || X[i] > 0.07 || X[n + i] < 0.02 || X[n + i] > 0.04) continue;
@@ -149,7 +159,8 @@ LayerResult elasticLayer(const std::string& momentumForm)
 
 // tests/regression/cases/elasticLayer: water 0.1 m deep on a layer 0.02 m
 // thick (4 particles, E = 2e5 Pa, nu = 0), states every 0.01 s from 0.03 to
-// 0.1 s. The water must stay at rest (below 2 % of sqrt(g H) = 1 m/s) and the
+// 0.1 s. The water must stay at rest (below 2 % of sqrt(g H) = 1 m/s) and
+// above the layer (no water particle below the centres of its top particles), and the
 // layer's top sink by the static compression. Measured (FP32, dp = 5 mm):
 //   momentum conservative: 1.14 x the static value (the odd-even ripple of
 //     the layers' strains and the soft junction with the clamped part);
