@@ -1,7 +1,8 @@
 # Post-processing of the written states: time selection (-time, -latestTime),
-# samplers selected by type (front, particle, body, point), reference data,
-# error metrics, gnuplot plots, and the fracture summary and crack-tip
-# analysis (crackTips: tips, branches, tip speed) of crackSample.
+# samplers selected by type (front, particle, body, point, force), reference
+# data, error metrics, gnuplot plots, and the fracture summary, fragments
+# (intact pseudo-spring components) and crack-tip analysis (crackTips: tips,
+# branches, tip speed) of crackSample.
 find_program(SPH_GNUPLOT_EXECUTABLE gnuplot)
 if(NOT SPH_GNUPLOT_EXECUTABLE)
   message(STATUS "sphFsiFoam: gnuplot not found; probeHistory -plot and crackSample -plot will stop with an error")
@@ -18,6 +19,7 @@ add_library(sphSampling STATIC
   frontSampler.cpp
   particleSampler.cpp
   bodySampler.cpp
+  forceSampler.cpp
   pointSampler.cpp
   samplerRegistry.cpp
   referenceData.cpp
@@ -27,6 +29,7 @@ add_library(sphSampling STATIC
   probeHistory.cpp
   fractureSummary.cpp
   crackTips.cpp
+  fragments.cpp
   crackSample.cpp)
 target_link_libraries(sphSampling PUBLIC sphCaseIO sphDictionary)
 target_compile_definitions(sphSampling PRIVATE SPH_GNUPLOT_EXECUTABLE="${SPH_GNUPLOT_EXECUTABLE}")

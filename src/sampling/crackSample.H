@@ -1,8 +1,9 @@
 // crackSample: reports, per selected time, the fracture state of the solids
-// (fractureSummary.H) and, with a crack sub-dictionary, the crack tips, branch
-// count, crack length and tip speed of a mode-I crack (crackTips.H), and
-// writes postProcessing/crackSample/<startTime>/crackSample.dat and, with
-// crack, crackSample.summary next to it. States without fracture fields
+// (fractureSummary.H), their fragments (fragments.H) and, with a crack
+// sub-dictionary, the crack tips, branch count, crack length and tip speed of
+// a mode-I crack (crackTips.H), and writes
+// postProcessing/crackSample/<startTime>/crackSample.dat and, with crack or
+// fragments, crackSample.summary next to it. States without fracture fields
 // ('damage', 'brokenSpringMask') give a clear note and are left out; none
 // with them: no output file.
 //
@@ -13,20 +14,37 @@
 //       body plate;  origin (0.05 0.02 0.002);  direction (1 0 0);  branchAxis (0 1 0);
 //       sliceWidth 2;  gap 3;  minParticles 2;  rayleighSpeed 2120;
 //   }
+//   fragments            // optional: minParticles 2; body plate; (fragments.H)
+//   {
+//       minParticles 2;
+//   }
+// Fragments are counted in every state with the fields referencePosition,
+// springSlot, brokenSpringMask and body (the solver's fracture states), on
+// the pseudo-spring network rebuilt once from the first of them.
 //
 // crackSample.dat columns: Time solidParticles damaged damagedFraction
-// maxDamage meanDamage brokenSprings (-1: no brokenSpringMask field), and with
+// maxDamage meanDamage brokenSprings (-1: no brokenSpringMask field), with
 // crack: branches crackLength tipX tipY tipZ tipSpeed (leading tip; nan where
-// there is no tip, or for the speed no tip at the previous state as well).
-// crackSample.summary: "key value" lines initiationTime, branchingTime,
-// maxTipSpeed, maxTipSpeedTime ("none" where undefined), finalCrackLength,
-// rayleighSpeed (if given), states.
+// there is no tip, or for the speed no tip at the previous state as well),
+// then fragments debris largestFragment secondFragment (fragments of >=
+// minParticles particles, particles in smaller components, the particles of
+// the two largest fragments, 0 without one; all -1 where the state lacks the
+// fields above).
+// crackSample.summary: "key value" lines; with crack initiationTime,
+// branchingTime, maxTipSpeed, maxTipSpeedTime ("none" where undefined),
+// finalCrackLength, rayleighSpeed (if given); with fragments counted
+// minFragmentParticles, detachmentTime (the first state where a body has two
+// fragments or more), detachmentBody, detachmentFragments (its fragment
+// sizes, largest first, as "(n1 n2 ..)"; the three "none" without
+// detachment), finalFragments; then states.
 // -plot (crack needed) draws postProcessing/crackSample/crackSample.png: tip
 // speed against time, with rayleighSpeed as a horizontal line if given.
 #pragma once
 #include "crackTips.H"
 #include "fractureSummary.H"
+#include "fragments.H"
 #include "timeSelection.H"
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -47,6 +65,14 @@ struct CrackSampleRow
     double time = 0;
     std::string timeName;
     FractureSummary summary;
+    std::optional<FragmentState> fragments;  // states with the fields of fragments.H
+};
+
+struct FragmentDetachment
+{
+    double time = 0;
+    std::string timeName;
+    BodyFragments body;  // the first body with two fragments or more
 };
 
 struct CrackSampleReport
@@ -55,8 +81,12 @@ struct CrackSampleReport
     bool crackAnalysed = false;        // the dictionary has crack
     CrackTipSettings crackSettings;    // with crack
     CrackHistory crack;                // with crack: one entry per row
+    FragmentSettings fragmentSettings;
+    bool fragmentsCounted = false;     // a row has fragments
+    double springRadius = 0;           // [m] of the rebuilt network, with fragments counted
+    std::optional<FragmentDetachment> detachment;
     std::string dataFile;              // "" when nothing was written
-    std::string summaryFile;           // "" without crack or rows
+    std::string summaryFile;           // "" without rows, or without crack and fragments
     std::string pngFile;               // "" without -plot
 };
 

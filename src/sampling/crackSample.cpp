@@ -66,6 +66,30 @@ void logCrack(const CrackHistoryEntry& e, std::ostream& log)
     log << "\n";
 }
 
+void logFragments(const FragmentState& f, std::ostream& log)
+{
+    log << "    fragments: " << f.fragments() << ", debris " << f.debris() << " particles";
+    for (const BodyFragments& b : f.bodies)
+    {
+        log << "; " << b.name << ":";
+        for (std::size_t n : b.sizes) log << " " << n;
+        if (b.sizes.empty()) log << " none";
+    }
+    log << "\n";
+}
+
+std::string sizesText(const std::vector<std::size_t>& sizes)
+{
+    std::string s = "(";
+    for (std::size_t k = 0; k < sizes.size(); ++k) s += (k ? " " : "") + std::to_string(sizes[k]);
+    return s + ")";
+}
+
+long long fragmentColumn(const CrackSampleRow& r, std::size_t (FragmentState::*count)() const)
+{
+    return r.fragments ? (long long)((*r.fragments.*count)()) : -1LL;
+}
+
 std::string dataText(const CrackSampleReport& report, double threshold)
 {
     std::ostringstream os;
@@ -73,10 +97,13 @@ std::string dataText(const CrackSampleReport& report, double threshold)
        << "; brokenSprings -1: the state has no " << brokenSpringMaskFieldName << " field\n";
     if (report.crackAnalysed)
         os << "# crack tips (crackTips.H): leading tip; nan: no tip (tipSpeed: no tip here or at the previous time)\n";
-    os << "# Time            solidParticles   damaged          damagedFraction  maxDamage        meanDamage       brokenSprings";
+    os << "# fragments (fragments.H): components of the intact pseudo-springs of >= "
+       << report.fragmentSettings.minParticles << " particles; debris: particles in smaller ones; "
+          "-1: the state has no referencePosition, springSlot, brokenSpringMask or body field\n";
+    os << "# Time            solidParticles   damaged          damagedFraction  maxDamage        meanDamage       brokenSprings    ";
     if (report.crackAnalysed)
-        os << "    branches         crackLength      tipX             tipY             tipZ             tipSpeed";
-    os << "\n";
+        os << "branches         crackLength      tipX             tipY             tipZ             tipSpeed         ";
+    os << "fragments        debris           largestFragment  secondFragment\n";
     for (std::size_t k = 0; k < report.rows.size(); ++k)
     {
         const CrackSampleRow& r = report.rows[k];
@@ -91,28 +118,50 @@ std::string dataText(const CrackSampleReport& report, double threshold)
             const CrackHistoryEntry& e = report.crack.entries()[k];
             const bool tip = e.state.hasTip();
             const auto x = tip ? e.state.leadingTip().position : std::array<double, 3>{};
-            std::snprintf(buf, sizeof buf, " %-16d %-16.9g %-16s %-16s %-16s %s", e.state.branches,
+            std::snprintf(buf, sizeof buf, " %-16d %-16.9g %-16s %-16s %-16s %-16s", e.state.branches,
                           e.state.crackLength(), tip ? number(x[0]).c_str() : "nan",
                           tip ? number(x[1]).c_str() : "nan", tip ? number(x[2]).c_str() : "nan",
                           e.hasSpeed ? number(e.tipSpeed).c_str() : "nan");
             os << buf;
         }
-        os << "\n";
+        std::snprintf(buf, sizeof buf, " %-16lld %-16lld %-16lld %lld", fragmentColumn(r, &FragmentState::fragments),
+                      fragmentColumn(r, &FragmentState::debris), fragmentColumn(r, &FragmentState::largest),
+                      fragmentColumn(r, &FragmentState::second));
+        os << buf << "\n";
     }
     return os.str();
 }
 
 std::string summaryText(const CrackSampleReport& r)
 {
-    const CrackHistory& h = r.crack;
-    std::string s = "# crackSample: crack-tip analysis (crackTips.H); times in s, lengths in m, speeds in m/s\n";
-    s += "initiationTime   " + optionalText(h.initiationTime()) + "\n";
-    s += "branchingTime    " + optionalText(h.branchingTime()) + "\n";
-    s += "maxTipSpeed      " + optionalText(h.maxTipSpeed()) + "\n";
-    s += "maxTipSpeedTime  " + optionalText(h.maxTipSpeedTime()) + "\n";
-    s += "finalCrackLength " + number(h.finalCrackLength()) + "\n";
-    if (r.crackSettings.rayleighSpeed > 0) s += "rayleighSpeed    " + number(r.crackSettings.rayleighSpeed) + "\n";
-    s += "states           " + std::to_string(h.entries().size()) + "\n";
+    std::string s = "# crackSample: times in s, lengths in m, speeds in m/s\n";
+    if (r.crackAnalysed)
+    {
+        const CrackHistory& h = r.crack;
+        s += "# crack-tip analysis (crackTips.H)\n";
+        s += "initiationTime   " + optionalText(h.initiationTime()) + "\n";
+        s += "branchingTime    " + optionalText(h.branchingTime()) + "\n";
+        s += "maxTipSpeed      " + optionalText(h.maxTipSpeed()) + "\n";
+        s += "maxTipSpeedTime  " + optionalText(h.maxTipSpeedTime()) + "\n";
+        s += "finalCrackLength " + number(h.finalCrackLength()) + "\n";
+        if (r.crackSettings.rayleighSpeed > 0) s += "rayleighSpeed    " + number(r.crackSettings.rayleighSpeed) + "\n";
+    }
+    if (r.fragmentsCounted)
+    {
+        const std::optional<FragmentDetachment>& d = r.detachment;
+        s += "# fragments (fragments.H): detachment = the first state where a body has two fragments or more\n";
+        s += "minFragmentParticles " + std::to_string(r.fragmentSettings.minParticles) + "\n";
+        s += "detachmentTime       " + (d ? number(d->time) : std::string("none")) + "\n";
+        s += "detachmentBody       " + (d ? d->body.name : std::string("none")) + "\n";
+        s += "detachmentFragments  " + (d ? sizesText(d->body.sizes) : std::string("none")) + "\n";
+        for (auto row = r.rows.rbegin(); row != r.rows.rend(); ++row)
+            if (row->fragments)
+            {
+                s += "finalFragments       " + std::to_string(row->fragments->fragments()) + "\n";
+                break;
+            }
+    }
+    s += "states           " + std::to_string(r.rows.size()) + "\n";
     return s;
 }
 
@@ -148,7 +197,7 @@ CrackSampleReport runCrackSample(const CrackSampleOptions& options, std::ostream
         throw FatalError("Missing dictionary", "cannot find " + dictPath + " (the settings of crackSample)",
                          SourceLocation{dictPath});
     const Dictionary dict = Dictionary::readFile(dictPath);
-    dict.checkKeywords({"damageThreshold", "crack"});
+    dict.checkKeywords({"damageThreshold", "crack", "fragments"});
     const double threshold = dict.getScalarOr("damageThreshold", 0.0);
     log << "damageThreshold " << threshold << ": a solid particle is damaged when D > " << threshold << "\n";
     CrackSampleReport report;
@@ -161,10 +210,14 @@ CrackSampleReport runCrackSample(const CrackSampleOptions& options, std::ostream
     }
     else if (options.plot)
         dict.fail("crack", "-plot draws the crack-tip speed, which needs the crack sub-dictionary (crackTips.H)");
+    if (dict.found("fragments")) report.fragmentSettings = readFragmentSettings(dict.subDict("fragments"));
+    log << "fragments: components of the intact pseudo-springs of >= " << report.fragmentSettings.minParticles
+        << " particles\n";
     log << "\n";
 
     const auto times = selectTimes(caseDir, options.times);
     std::vector<std::string> without;
+    std::optional<FragmentAnalysis> fragments;
     for (const auto& t : times)
     {
         const std::string path = stateFilePath(caseDir, t.second);
@@ -174,7 +227,7 @@ CrackSampleReport runCrackSample(const CrackSampleOptions& options, std::ostream
             continue;
         }
         const SampledState state = readSampledState(caseDir, t.first, t.second, {});
-        CrackSampleRow row{t.first, t.second, summariseFracture(state.fields, threshold)};
+        CrackSampleRow row{t.first, t.second, summariseFracture(state.fields, threshold), {}};
         const FractureSummary& s = row.summary;
         char buf[256];
         std::snprintf(buf, sizeof buf, "Time = %s: %zu solid particles, %zu damaged (fraction %.4g), max D %.4g, mean D %.4g",
@@ -191,6 +244,22 @@ CrackSampleReport runCrackSample(const CrackSampleOptions& options, std::ostream
             if (cs.body >= 0) stateField(state, fieldName::body);
             logCrack(report.crack.add(t.first, analyseCrackTips(state.fields, cs, cs.dp)), log);
         }
+        if (hasFragmentFields(state.fields))
+        {
+            if (!fragments)
+            {
+                report.springRadius = caseSpringRadius(state, caseDir);
+                fragments.emplace(state, report.fragmentSettings, report.springRadius);
+                log << "    pseudo-spring network rebuilt from this state: " << fragments->network().particleCount()
+                    << " slots, " << fragments->network().springCount() / 2 << " springs of length <= "
+                    << number(report.springRadius) << " m\n";
+            }
+            row.fragments = fragments->analyse(state);
+            report.fragmentsCounted = true;
+            logFragments(*row.fragments, log);
+            if (const BodyFragments* b = row.fragments->detachedBody(); b && !report.detachment)
+                report.detachment = FragmentDetachment{t.first, t.second, *b};
+        }
         report.rows.push_back(row);
     }
     if (!without.empty())
@@ -206,7 +275,7 @@ CrackSampleReport runCrackSample(const CrackSampleOptions& options, std::ostream
     report.dataFile = (out / "crackSample.dat").string();
     writeTextFile(report.dataFile, dataText(report, threshold));
     log << "\nWrote " << report.dataFile << "\n";
-    if (!crack) return report;
+    if (!crack && !report.fragmentsCounted) return report;
 
     const std::string summary = summaryText(report);
     report.summaryFile = (out / "crackSample.summary").string();

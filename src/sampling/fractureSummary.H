@@ -8,6 +8,7 @@
 #pragma once
 #include "sphCore/particleFields.H"
 #include <cstddef>
+#include <cstdint>
 
 namespace sph
 {
@@ -25,8 +26,10 @@ struct FractureSummary
     bool hasFractureFields() const { return hasDamage || hasBrokenSpringMask; }
 };
 
-// Broken springs of particle i: the popcount of its mask (an integer field;
-// FatalError naming the field if it holds reals).
+// The broken-spring bits of particle i (an integer field; FatalError naming
+// the field if it holds reals).
+std::uint64_t brokenSpringBits(const FieldArray& brokenSpringMask, std::size_t i);
+// Broken springs of particle i: the popcount of its mask.
 int brokenSpringCount(const FieldArray& brokenSpringMask, std::size_t i);
 
 FractureSummary summariseFracture(const ParticleFields& fields, double damageThreshold);

@@ -7,20 +7,23 @@
 
 namespace sph
 {
-int brokenSpringCount(const FieldArray& mask, std::size_t i)
+std::uint64_t brokenSpringBits(const FieldArray& mask, std::size_t i)
 {
-    std::uint64_t bits = 0;
     switch (mask.type)
     {
-        case FieldType::int8: bits = std::uint8_t(mask.data<std::int8_t>()[i]); break;
-        case FieldType::int32: bits = std::uint32_t(mask.data<std::int32_t>()[i]); break;
-        case FieldType::int64: bits = std::uint64_t(mask.data<std::int64_t>()[i]); break;
+        case FieldType::int8: return std::uint8_t(mask.data<std::int8_t>()[i]);
+        case FieldType::int32: return std::uint32_t(mask.data<std::int32_t>()[i]);
+        case FieldType::int64: return std::uint64_t(mask.data<std::int64_t>()[i]);
         case FieldType::float32:
-        case FieldType::float64:
-            throw FatalError("Bad field type", "field '" + mask.name + "' holds " + fieldTypeName(mask.type) +
-                                                   ", expected an integer bit mask of broken pseudo-springs (int32)");
+        case FieldType::float64: break;
     }
-    return int(std::bitset<64>(bits).count());
+    throw FatalError("Bad field type", "field '" + mask.name + "' holds " + fieldTypeName(mask.type) +
+                                           ", expected an integer bit mask of broken pseudo-springs (int32)");
+}
+
+int brokenSpringCount(const FieldArray& mask, std::size_t i)
+{
+    return int(std::bitset<64>(brokenSpringBits(mask, i)).count());
 }
 
 FractureSummary summariseFracture(const ParticleFields& fields, double damageThreshold)

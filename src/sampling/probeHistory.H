@@ -17,6 +17,7 @@
 //       plate { type particle; body plate; position (0.2 0.01 0.01);
 //               metric { type oscillationPeriod; column displacement_z; period 0.276874; } }
 //       gate  { type body; body gate; }
+//       push  { type force; body gate; zone { min (0.28 0 0); max (0.3 0.1 0.08); } }
 //       p1    { type point; position (0.4 0.05 0.01); }
 //   }
 // The sampler types are those of samplerRegistry.H; the reference and metric

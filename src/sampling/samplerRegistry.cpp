@@ -1,5 +1,6 @@
 #include "samplerRegistry.H"
 #include "bodySampler.H"
+#include "forceSampler.H"
 #include "frontSampler.H"
 #include "particleSampler.H"
 #include "pointSampler.H"
@@ -10,6 +11,7 @@ const std::map<std::string, SamplerFactory>& samplerTypes()
 {
     static const std::map<std::string, SamplerFactory> types = {
         {"body", &BodySampler::create},
+        {"force", &ForceSampler::create},
         {"front", &FrontSampler::create},
         {"particle", &ParticleSampler::create},
         {"point", &PointSampler::create},

@@ -1,7 +1,8 @@
 sph_add_gtest(samplingTests
   SOURCES timeSelectionTest.cpp frontTest.cpp particleSamplerTest.cpp bodySamplerTest.cpp
           pointSamplerTest.cpp errorMetricTest.cpp referenceDataTest.cpp probeHistoryTest.cpp
-          crackSampleTest.cpp crackTipsTest.cpp syntheticCase.cpp
+          crackSampleTest.cpp crackTipsTest.cpp forceSamplerTest.cpp
+          syntheticCase.cpp
   LIBS sphSampling
   LABELS unit
   TIMEOUT 60)

@@ -237,7 +237,7 @@ TEST(CrackSampleCrack, seriesGivesInitiationBranchingLengthAndSpeed)
         for (std::string w; ls >> w;) rows.back().push_back(w);
     }
     ASSERT_EQ(rows.size(), 4u);
-    ASSERT_EQ(rows[0].size(), 13u);
+    ASSERT_EQ(rows[0].size(), 17u);  // the 4 fragment columns last: -1 without the spring fields
     EXPECT_EQ(rows[0][7], "0");     // branches
     EXPECT_EQ(rows[0][9], "nan");   // tipX
     EXPECT_EQ(rows[3][7], "2");
@@ -245,6 +245,7 @@ TEST(CrackSampleCrack, seriesGivesInitiationBranchingLengthAndSpeed)
     EXPECT_EQ(rows[3][9], "5.75");
     EXPECT_EQ(rows[3][10], "0.5");
     EXPECT_NEAR(std::stod(rows[3][12]), e[3].tipSpeed, 1e-8 * e[3].tipSpeed);  // written with 9 digits
+    EXPECT_EQ(rows[3][13], "-1");  // fragments
 }
 
 TEST(CrackSampleCrack, plotDrawsTheTipSpeed)
