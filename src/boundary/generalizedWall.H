@@ -12,7 +12,12 @@
 // The no-slip velocity is for the viscous terms only; the continuity equation and
 // the artificial viscosity use the wall particle's prescribed velocity (Adami 2012).
 // A wall particle without fluid neighbours gets p_w = 0, rho_w = rho0,
-// v_w = v_prescribed. eq. (10) needs p_w > -p0.
+// v_w = v_prescribed. eq. (10) needs p_w > -p0: p_w is held at or above the
+// pressure of half the reference density, p0 (2^-gamma - 1) = -0.992 p0, the
+// lowest a fluid particle may have before the solver stops (its density
+// range 0.5-2 rho0). Without it the acceleration term of eq. (9) of a
+// structure particle accelerating away from the water (a breaking obstacle)
+// can push p_w below -p0 and make rho_w NaN.
 #pragma once
 #include "sphCore/hostDevice.H"
 #include "sphCore/vec3.H"
@@ -58,8 +63,10 @@ struct GeneralizedWallT
     {
         if (!(s.weight > T(0))) return {T(0), eos.rho0, vPrescribed};
         const T invWeight = T(1) / s.weight;
-        const T p = (s.pressureWeight + dot(gravity - aw, s.densityOffset)) * invWeight;  // eq. (9)
-        return {p, eos.density(p), vPrescribed * T(2) - s.velocityWeight * invWeight};   // eq. (10)
+        const T extrapolated = (s.pressureWeight + dot(gravity - aw, s.densityOffset)) * invWeight;  // eq. (9)
+        const T lowest = eos.pressure(T(0.5) * eos.rho0);
+        const T p = extrapolated > lowest ? extrapolated : lowest;
+        return {p, eos.density(p), vPrescribed * T(2) - s.velocityWeight * invWeight};  // eq. (10)
     }
 };
 

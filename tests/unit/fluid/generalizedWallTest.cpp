@@ -112,3 +112,16 @@ TEST(GeneralizedWall, NoFluidNeighbours)
     EXPECT_EQ(w.density, rho0);
     EXPECT_EQ(w.velocity.y, real(2));
 }
+
+// A boundary particle accelerating away from the water so fast that eq. (9)
+// gives p_w < -p0 (where eq. (10) has no real density): p_w is held at the
+// pressure of 0.5 rho0, and rho_w = 0.5 rho0, finite
+TEST(GeneralizedWall, PressureHeldAboveTheLowestAdmissible)
+{
+    const WallExtrapolationSums s = hydrostaticSums(real(-0.5) * dp, Vec3());
+    // the fluid lies above (+z): an acceleration of the wall downwards
+    // (away from it) of 1e6 m/s^2 lowers p_w by about rho0 a dp/2 = 5e6 Pa > p0 = 5.7e4 Pa
+    const WallState w = GeneralizedWall{eos, Vec3(0, 0, -g)}.finish(s, Vec3(0, 0, real(-1e6)), Vec3());
+    EXPECT_NEAR(w.pressure, eos.pressure(real(0.5) * rho0), 1e-3 * eos.p0);
+    EXPECT_NEAR(w.density, real(0.5) * rho0, 1e-3 * rho0);
+}
