@@ -43,7 +43,6 @@ private:
     std::string bodyName_;
     int body_ = -1;
     bool solid_ = false;
-    bool fluidForce_ = false;  // the columns fluidForce_x/y/z
     std::string material_;
     double K_ = 0, mu_ = 0;
 };

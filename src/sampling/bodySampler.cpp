@@ -42,7 +42,6 @@ void BodySampler::start(const SampledState& initial)
     body_ = bodyIndex(initial, dict_, "body");
     solid_ = caseBodies(initial)[std::size_t(body_)].kind == "solid" && initial.fields.has(fieldName::material);
     if (solid_) readModuli(initial);
-    fluidForce_ = caseBodies(initial)[std::size_t(body_)].kind == "solid" && initial.fields.has(fieldName::fluidForce);
 }
 
 void BodySampler::readModuli(const SampledState& initial)
@@ -106,8 +105,6 @@ std::vector<std::string> BodySampler::columns() const
         c.push_back("strainEnergy");
         c.push_back("totalEnergy");
     }
-    if (fluidForce_)
-        for (const std::string& n : componentColumns("fluidForce", 3)) c.push_back(n);
     return c;
 }
 
@@ -121,8 +118,6 @@ std::vector<std::string> BodySampler::description() const
                     number(K_) + " Pa, mu = " + number(mu_) + " Pa; NaN where the state has no " + deviatoricStressField);
         d.push_back("totalEnergy = kineticEnergy + strainEnergy (no gravitational potential)");
     }
-    if (fluidForce_)
-        d.push_back("fluidForce = sum of the field fluidForce [N]: the force of the water on the body, eq. (24)");
     return d;
 }
 
@@ -188,15 +183,6 @@ std::vector<double> BodySampler::sample(const SampledState& s)
         const double se = strainEnergy(s);
         row.push_back(se);
         row.push_back(ke + se);
-    }
-    if (fluidForce_)
-    {
-        const FieldArray& f = stateField(s, fieldName::fluidForce, 3);
-        double F[3] = {0, 0, 0};
-        for (std::size_t i = 0; i < f.count(); ++i)
-            if (valueAsDouble(body, 0, i) == body_)
-                for (int k = 0; k < 3; ++k) F[k] += valueAsDouble(f, k, i);
-        row.insert(row.end(), F, F + 3);
     }
     return row;
 }

@@ -153,26 +153,3 @@ TEST(BodySampler, solidMaterialErrorsAreLocated)
     EXPECT_NE(e.find("must be of type solid"), std::string::npos) << e;
 }
 
-// In a scene with water the solver writes the force of the water on each
-// structure particle (fluidForce, eq. 24): the body sampler sums it over the body.
-TEST(BodySampler, solidBodyInWaterSumsTheFluidForce)
-{
-    ScratchDirectory dir("bodyFluidForce");
-    writeFile(dir, "constant/physicalProperties", properties);
-    SampledState s = stressedState(dir, true);
-    real* F = s.fields.add<real>(fieldName::fluidForce, 3);
-    const double force[3][3] = {{1.5, -2, 4}, {0.25, 1, -1}, {100, 100, 100}};  // the third is water: not summed
-    for (int i = 0; i < 3; ++i)
-        for (int k = 0; k < 3; ++k) F[k * 3 + i] = real(force[i][k]);
-    auto b = newSampler("gate", Dictionary::parseString("type body; body gate;"));
-    b->start(s);
-    const std::vector<std::string> c = b->columns();
-    ASSERT_EQ(c.size(), 16u);
-    EXPECT_EQ(c[13], "fluidForce_x");
-    EXPECT_EQ(c[15], "fluidForce_z");
-    const std::vector<double> r = b->sample(s);
-    ASSERT_EQ(r.size(), 16u);
-    EXPECT_DOUBLE_EQ(r[13], 1.75);
-    EXPECT_DOUBLE_EQ(r[14], -1);
-    EXPECT_DOUBLE_EQ(r[15], 3);
-}
