@@ -201,11 +201,41 @@ TextEdit checked(const std::string& path, std::string edited, const Dictionary& 
     return {std::move(edited), std::move(notes)};
 }
 
+// The line of a '#remove' directive in text that names word (as '#remove word'
+// or in '#remove (a word b)'), 0 if none.
+int removeDirectiveLine(const std::string& text, const std::string& word)
+{
+    for (std::size_t at = text.find("#remove"); at != std::string::npos; at = text.find("#remove", at + 7))
+    {
+        std::size_t k = at + 7;
+        while (k < text.size() && std::isspace(static_cast<unsigned char>(text[k]))) ++k;
+        const bool list = k < text.size() && text[k] == '(';
+        const std::size_t end = list ? text.find(')', k) : text.find_first_of(" \t\r\n;", k);
+        std::string names = text.substr(list ? k + 1 : k, end == std::string::npos ? std::string::npos
+                                                                                    : end - (list ? k + 1 : k));
+        std::replace_if(names.begin(), names.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); },
+                        ' ');
+        for (const std::string& name : splitString(names, ' '))
+            if (name == word) return lineOf(text, at);
+    }
+    return 0;
+}
+
 TextEdit setOrAdd(const std::string& path, const std::string& text, const std::string& key,
                   const std::string& valueText, const std::string& etcDir, bool add)
 {
     const std::string value = trimmed(valueText);
     const Dictionary before = Dictionary::parseString(text, path, etcDir);
+    // A variable the file drops again with #remove (a tutorial's geometry
+    // parameter) is not in the result: appending it after the #remove would
+    // leave an entry the file's reader does not know, and the entries that
+    // used it unchanged.
+    if (!add && !before.lookupScoped(key))
+        if (const int line = removeDirectiveLine(text, key))
+            throw FatalError("Cannot set", "'" + key + "' is dropped again by the #remove at " + path + ":" +
+                                               std::to_string(line) + "; the entries above that line use it, so set "
+                                               "it where it is defined in the file's text",
+                             SourceLocation{path, line, line});
     Dictionary expected = before;
     if (add) expected.add(key, value);
     else expected.set(key, value);

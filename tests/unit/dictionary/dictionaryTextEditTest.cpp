@@ -204,3 +204,21 @@ TEST(DictionaryTextEdit, tutorialBlockParticlesDictKeepsEverythingButTheEditedLi
     EXPECT_EQ(after.keys(), before.keys());  // #remove still removes the geometry parameters
     EXPECT_EQ(after.subDict("domain").toString(), before.subDict("domain").toString());  // #eval still works
 }
+
+// A variable the file drops again with #remove (the tutorials' geometry
+// parameters): -set is an error naming the #remove's line, not an appended
+// entry that the file's reader would reject
+TEST(DictionaryTextEdit, setOfAVariableDroppedByRemoveIsAnErrorAtTheRemove)
+{
+    const CaseFile c;
+    const std::string text = "W 0.05;\ndp 0.01;\nbox ($W $dp 1);\n\n#remove (W other)\n";
+    FatalError e = errorOf([&] { setInText(c.path, text, "W", "0.02", c.etc); });
+    EXPECT_EQ(e.title(), "Cannot set");
+    EXPECT_TRUE(contains(e.message(), "dropped again by the #remove at " + c.path + ":5")) << e.message();
+    EXPECT_EQ(e.where().firstLine, 5);
+    e = errorOf([&] { setInText(c.path, "W 0.05;\nx $W;\n#remove W\n", "W", "0.02", c.etc); });
+    EXPECT_EQ(e.title(), "Cannot set");
+    // an entry that is not removed, and a new one, are set as before
+    EXPECT_EQ(setInText(c.path, text, "dp", "0.02", c.etc).text, "W 0.05;\ndp 0.02;\nbox ($W $dp 1);\n\n#remove (W other)\n");
+    EXPECT_TRUE(contains(setInText(c.path, text, "Wide", "1", c.etc).text, "Wide"));
+}
