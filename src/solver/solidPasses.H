@@ -9,7 +9,9 @@
 //   l_i            velocity gradient, eq. (19)          -> strain rate, spin (eqs. 17-18)
 //   drho_i/dt      continuity, eq. (21)
 //   dv_i/dt        momentum with pi_ij and P^a_ij, eqs. (15), (22)
-// Every term of i uses B_i only, so B is never stored. A particle whose A_i
+// With the paper's form every term of i uses B_i only, so B is not stored; the
+// conservative form stores B of every solid particle first (SolidCorrection)
+// and SolidRates reads it instead of computing it again. A particle whose A_i
 // is degenerate (its intact springs do not span 3D) gets no solid rates. The solid pressure
 // p = K (rho/rho0 - 1) (section 3.2) is evaluated from the density on the fly.
 // With hourglass control (solid/hourglassControl.H, not in the paper) a pass
@@ -239,8 +241,12 @@ struct SolidRates
         const Vec3 xi = s.position(i), vi = s.velocity(i);
         const real rhoi = s.rho[i];
 
+        // B_i: stored by SolidCorrection with the conservative form (zero where
+        // the correction is not valid), else computed here
         Mat3 B;
-        if (!springCorrection(s, springs, kernel, i, B))
+        const bool valid = correction.c ? determinant(B = correction.load(i)) != real(0)
+                                        : springCorrection(s, springs, kernel, i, B);
+        if (!valid)
         {
             const Vec3 a = gravity + traction.force(i) * (real(1) / s.mass[i]);
             ax[i] = a.x;
