@@ -30,6 +30,11 @@ add_library(sphSampling STATIC
   fractureSummary.cpp
   crackTips.cpp
   fragments.cpp
+  crackSurface.cpp
+  crackPath.cpp
+  heightSampler.cpp
+  solverFunctions.cpp
+  samplerSetup.cpp
   crackSample.cpp)
 target_link_libraries(sphSampling PUBLIC sphCaseIO sphDictionary)
 target_compile_definitions(sphSampling PRIVATE SPH_GNUPLOT_EXECUTABLE="${SPH_GNUPLOT_EXECUTABLE}")

@@ -85,6 +85,8 @@ std::string sizesText(const std::vector<std::size_t>& sizes)
     return s + ")";
 }
 
+std::string areaColumn(const CrackSampleRow& r) { return r.crackArea ? number(*r.crackArea) : std::string("-1"); }
+
 long long fragmentColumn(const CrackSampleRow& r, std::size_t (FragmentState::*count)() const)
 {
     return r.fragments ? (long long)((*r.fragments.*count)()) : -1LL;
@@ -100,10 +102,12 @@ std::string dataText(const CrackSampleReport& report, double threshold)
     os << "# fragments (fragments.H): components of the intact pseudo-springs of >= "
        << report.fragmentSettings.minParticles << " particles; debris: particles in smaller ones; "
           "-1: the state has no referencePosition, springSlot, brokenSpringMask or body field\n";
+    os << "# crackArea (crackSurface.H) [m^2]: facets of side dp of the broken springs of length <= "
+       << number(report.surfaceSettings.facetSpringLength) << " dp; -1 as for fragments\n";
     os << "# Time            solidParticles   damaged          damagedFraction  maxDamage        meanDamage       brokenSprings    ";
     if (report.crackAnalysed)
         os << "branches         crackLength      tipX             tipY             tipZ             tipSpeed         ";
-    os << "fragments        debris           largestFragment  secondFragment\n";
+    os << "fragments        debris           largestFragment  secondFragment   crackArea\n";
     for (std::size_t k = 0; k < report.rows.size(); ++k)
     {
         const CrackSampleRow& r = report.rows[k];
@@ -124,9 +128,10 @@ std::string dataText(const CrackSampleReport& report, double threshold)
                           e.hasSpeed ? number(e.tipSpeed).c_str() : "nan");
             os << buf;
         }
-        std::snprintf(buf, sizeof buf, " %-16lld %-16lld %-16lld %lld", fragmentColumn(r, &FragmentState::fragments),
-                      fragmentColumn(r, &FragmentState::debris), fragmentColumn(r, &FragmentState::largest),
-                      fragmentColumn(r, &FragmentState::second));
+        std::snprintf(buf, sizeof buf, " %-16lld %-16lld %-16lld %-16lld %s",
+                      fragmentColumn(r, &FragmentState::fragments), fragmentColumn(r, &FragmentState::debris),
+                      fragmentColumn(r, &FragmentState::largest), fragmentColumn(r, &FragmentState::second),
+                      areaColumn(r).c_str());
         os << buf << "\n";
     }
     return os.str();
@@ -158,8 +163,29 @@ std::string summaryText(const CrackSampleReport& r)
             if (row->fragments)
             {
                 s += "finalFragments       " + std::to_string(row->fragments->fragments()) + "\n";
+                s += "# crack surface (crackSurface.H): facets of side dp of the broken nearest-neighbour springs\n";
+                s += "finalCrackArea       " + areaColumn(*row) + "\n";
+                s += "crackSurfaceSeries   " + r.surfaceSeriesFile + "\n";
                 break;
             }
+    }
+    if (r.path)
+    {
+        const std::optional<PathDistances>& d = r.pathDistances;
+        auto distance = [&](double PathDistances::*v) { return d ? number((*d).*v) : std::string("none"); };
+        s += "# crack path (crackPath.H): facet centres of the last state's crack surface, projected; distances "
+             "in the plane\n";
+        s += "pathTime                 " + r.path->timeName + "\n";
+        s += "pathPlane                " + r.pathSettings.plane + "\n";
+        s += "pathPoints               " + std::to_string(r.path->points.size()) + "\n";
+        if (r.pathSettings.hasReference)
+        {
+            s += "pathReference            " + r.pathSettings.reference.file + "\n";
+            s += "pathMeanDistance         " + distance(&PathDistances::mean) + "\n";
+            s += "pathMaxDistance          " + distance(&PathDistances::max) + "\n";
+            s += "pathReferenceMaxDistance " + distance(&PathDistances::referenceMax) + "\n";
+            s += "pathHausdorffDistance    " + distance(&PathDistances::hausdorff) + "\n";
+        }
     }
     s += "states           " + std::to_string(r.rows.size()) + "\n";
     return s;
@@ -197,7 +223,7 @@ CrackSampleReport runCrackSample(const CrackSampleOptions& options, std::ostream
         throw FatalError("Missing dictionary", "cannot find " + dictPath + " (the settings of crackSample)",
                          SourceLocation{dictPath});
     const Dictionary dict = Dictionary::readFile(dictPath);
-    dict.checkKeywords({"damageThreshold", "crack", "fragments"});
+    dict.checkKeywords({"damageThreshold", "crack", "fragments", "surface", "path"});
     const double threshold = dict.getScalarOr("damageThreshold", 0.0);
     log << "damageThreshold " << threshold << ": a solid particle is damaged when D > " << threshold << "\n";
     CrackSampleReport report;
@@ -208,9 +234,25 @@ CrackSampleReport runCrackSample(const CrackSampleOptions& options, std::ostream
         report.crackSettings = readCrackTipSettings(*crack, threshold);
         log << "crack tips from " << crack->describe() << "\n";
     }
-    else if (options.plot)
-        dict.fail("crack", "-plot draws the crack-tip speed, which needs the crack sub-dictionary (crackTips.H)");
+    const Dictionary* path = dict.found("path") ? &dict.subDict("path") : nullptr;
+    std::optional<Curve> reference;  // read first: a bad file stops before the states are read
+    if (path)
+    {
+        report.pathAnalysed = true;
+        report.pathSettings = readCrackPathSettings(*path, caseDir);
+        log << "crack path on the " << report.pathSettings.plane << " plane from " << path->describe() << "\n";
+        if (report.pathSettings.hasReference)
+        {
+            reference = readCrackPathReference(report.pathSettings);
+            log << "reference crack path: " << reference->x.size() << " vertices from "
+                << report.pathSettings.reference.file << "\n";
+        }
+    }
+    if (options.plot && !crack && !path)
+        dict.fail("crack", "-plot draws the crack-tip speed, which needs the crack sub-dictionary (crackTips.H), "
+                           "and the crack path, which needs the path sub-dictionary (crackPath.H); there is neither");
     if (dict.found("fragments")) report.fragmentSettings = readFragmentSettings(dict.subDict("fragments"));
+    if (dict.found("surface")) report.surfaceSettings = readCrackSurfaceSettings(dict.subDict("surface"));
     log << "fragments: components of the intact pseudo-springs of >= " << report.fragmentSettings.minParticles
         << " particles\n";
     log << "\n";
@@ -218,6 +260,11 @@ CrackSampleReport runCrackSample(const CrackSampleOptions& options, std::ostream
     const auto times = selectTimes(caseDir, options.times);
     std::vector<std::string> without;
     std::optional<FragmentAnalysis> fragments;
+    std::optional<CrackSurfaceTracker> surfaces;
+    std::vector<std::pair<double, std::string>> surfaceFiles;  // (time, .vtp name) for the .pvd
+    fs::path out;                                               // postProcessing/crackSample/<startTime>
+    std::optional<SampledState> lastSurfaceState;
+    std::optional<CrackSurface> lastSurface;
     for (const auto& t : times)
     {
         const std::string path = stateFilePath(caseDir, t.second);
@@ -226,8 +273,9 @@ CrackSampleReport runCrackSample(const CrackSampleOptions& options, std::ostream
             without.push_back(t.second);
             continue;
         }
-        const SampledState state = readSampledState(caseDir, t.first, t.second, {});
-        CrackSampleRow row{t.first, t.second, summariseFracture(state.fields, threshold), {}};
+        SampledState state = readSampledState(caseDir, t.first, t.second, {});
+        if (report.rows.empty()) out = fs::path(caseDir) / "postProcessing" / "crackSample" / t.second;
+        CrackSampleRow row{t.first, t.second, summariseFracture(state.fields, threshold), {}, {}, {}};
         const FractureSummary& s = row.summary;
         char buf[256];
         std::snprintf(buf, sizeof buf, "Time = %s: %zu solid particles, %zu damaged (fraction %.4g), max D %.4g, mean D %.4g",
@@ -259,6 +307,17 @@ CrackSampleReport runCrackSample(const CrackSampleOptions& options, std::ostream
             logFragments(*row.fragments, log);
             if (const BodyFragments* b = row.fragments->detachedBody(); b && !report.detachment)
                 report.detachment = FragmentDetachment{t.first, t.second, *b};
+            if (!surfaces) surfaces.emplace(fragments->network(), report.surfaceSettings, caseParticleSpacing(state, caseDir));
+            CrackSurface surface = surfaces->surface(state);
+            const std::string name = "crackSurface_" + t.second + ".vtp";
+            row.crackArea = surface.area();
+            row.surfaceFile = (out / "surface" / name).string();
+            writeCrackSurfaceVtp(row.surfaceFile, surface);
+            surfaceFiles.emplace_back(t.first, name);
+            log << "    crack surface: " << surface.facets.size() << " facets, area " << number(surface.area())
+                << " m^2 -> " << row.surfaceFile << "\n";
+            lastSurface = std::move(surface);
+            lastSurfaceState = std::move(state);
         }
         report.rows.push_back(row);
     }
@@ -269,9 +328,30 @@ CrackSampleReport runCrackSample(const CrackSampleOptions& options, std::ostream
         for (const std::string& n : without) log << " " << n;
         log << "\nNothing to sample there (the solver writes them once the pseudo-spring fracture is on).\n";
     }
+    if (path && !lastSurface)
+        path->fail("plane", "the crack path is drawn from the broken pseudo-springs, and none of the " +
+                                std::to_string(times.size()) + " selected states has the fields " +
+                                fieldName::referencePosition + ", " + fieldName::springSlot + ", " +
+                                fieldName::brokenSpringMask + " and " + fieldName::body +
+                                " (the solver's states with the pseudo-spring fracture on)");
     if (report.rows.empty()) return report;
 
-    const fs::path out = fs::path(caseDir) / "postProcessing" / "crackSample" / report.rows.front().timeName;
+    if (!surfaceFiles.empty())
+    {
+        report.surfaceSeriesFile = (out / "surface" / "crackSurface.pvd").string();
+        writeCrackSurfacePvd(report.surfaceSeriesFile, surfaceFiles);
+        log << "\nWrote " << report.surfaceSeriesFile << " (" << surfaceFiles.size()
+            << " crack surfaces; open it in ParaView)\n";
+    }
+    if (path)
+    {
+        report.path = projectCrackPath(*lastSurface, report.pathSettings.axes);
+        report.pathDataFile = (out / "crackPath.dat").string();
+        writeCrackPathData(report.pathDataFile, *report.path);
+        log << "Wrote " << report.pathDataFile << " (crack path of " << report.path->timeName << ", "
+            << report.path->points.size() << " points)\n";
+        if (reference) report.pathDistances = comparePath(*report.path, *reference);
+    }
     report.dataFile = (out / "crackSample.dat").string();
     writeTextFile(report.dataFile, dataText(report, threshold));
     log << "\nWrote " << report.dataFile << "\n";
@@ -286,10 +366,19 @@ CrackSampleReport runCrackSample(const CrackSampleOptions& options, std::ostream
         if (line.empty() || line[0] != '#') log << "    " << line << "\n";
     if (const auto v = report.crack.maxTipSpeed(); v && report.crackSettings.rayleighSpeed > 0)
         log << "    maxTipSpeed / rayleighSpeed = " << number(*v / report.crackSettings.rayleighSpeed) << "\n";
-    if (options.plot)
+    if (options.plot && crack)
     {
         report.pngFile = plotSpeed(report, caseDir);
         log << "Wrote " << report.pngFile << "\n";
+    }
+    if (options.plot && path)
+    {
+        report.pathPngFile = (fs::path(samplerOutputDir(caseDir, "crackSample")) / "crackPath.png").string();
+        const double dp = lastSurface->side;
+        plotCrackPath(report.pathPngFile, report.pathDataFile, *report.path,
+                      bodyOutlines(*lastSurfaceState, report.pathSettings.axes, dp), reference ? &*reference : nullptr,
+                      report.pathSettings.reference.title);
+        log << "Wrote " << report.pathPngFile << "\n";
     }
     return report;
 }

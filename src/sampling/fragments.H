@@ -32,6 +32,7 @@
 #include "stateFieldAccess.H"
 #include "dictionary/dictionary.H"
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,6 +45,11 @@ struct FragmentSettings
     std::string bodyName;  // "": every solid body
     Dictionary dict;       // the fragments sub-dictionary (empty without one), for located errors
 };
+
+// The particle index of each of `slots` spring slots in `state` (-1 where
+// absent); FatalError naming the state for a slot out of range or held
+// twice (source: what the network was built from, for the message).
+std::vector<std::int64_t> particleOfSlot(const SampledState& state, std::size_t slots, const std::string& source);
 
 // Keywords checked; minParticles must be >= 1.
 FragmentSettings readFragmentSettings(const Dictionary& fragments);

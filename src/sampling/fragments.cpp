@@ -42,8 +42,8 @@ std::vector<std::size_t> allSizes(const FragmentState& s)
     std::sort(all.rbegin(), all.rend());
     return all;
 }
+}
 
-// the particle index of each slot in `state`, -1 where absent
 std::vector<std::int64_t> particleOfSlot(const SampledState& state, std::size_t slots, const std::string& source)
 {
     const FieldArray& slot = stateField(state, fieldName::springSlot);
@@ -63,7 +63,6 @@ std::vector<std::int64_t> particleOfSlot(const SampledState& state, std::size_t 
         at[std::size_t(s)] = std::int64_t(i);
     }
     return at;
-}
 }
 
 FragmentSettings readFragmentSettings(const Dictionary& d)

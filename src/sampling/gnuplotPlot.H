@@ -29,4 +29,10 @@ std::string gnuplotExecutable();
 // Writes the script and runs gnuplot; FatalError if gnuplot is missing, fails
 // (its output is in the message), or leaves no non-empty PNG.
 void plotPng(const PlotRequest& request);
+
+// A gnuplot single-quoted string ('' stands for ').
+std::string gnuplotQuoted(const std::string& s);
+
+// Runs gnuplot on a script file that draws png, with plotPng's checks and errors.
+void runGnuplotScript(const std::string& script, const std::string& png);
 }

@@ -19,12 +19,20 @@
 //       gate  { type body; body gate; }
 //       push  { type force; body gate; zone { min (0.28 0 0); max (0.3 0.1 0.08); } }
 //       p1    { type point; position (0.4 0.05 0.01); }
+//       h1    { type height; position (0.3 0.05); axis z; }
 //   }
 // The sampler types are those of samplerRegistry.H; the reference and metric
 // sub-dictionaries those of referenceData.H and errorMetric.H.
+//
+// -functions: instead of sampling written states with probeHistoryDict, the
+// series the solver sampled in the time loop with controlDict's functions
+// (solverFunctions.H): postProcessing/<name>/<startTime>/<name>.dat of
+// every start time (restarts), concatenated in time order (a later start
+// time replaces the rows of earlier ones from its start on) into
+// postProcessing/<name>/<name>.all.dat, then the metrics and plots of those
+// entries, drawn from it. -time does not apply.
 #pragma once
-#include "errorMetric.H"
-#include "samplerOutput.H"
+#include "samplerSetup.H"
 #include "timeSelection.H"
 #include <ostream>
 #include <string>
@@ -39,17 +47,7 @@ struct ProbeHistoryOptions
     std::string caseDir = ".";
     TimeSelection times;  // default: all
     bool plot = false;
-};
-
-struct SamplerReport
-{
-    std::string name, type;
-    SampledSeries series;
-    std::string dataFile;
-    bool hasMetric = false;
-    std::string metricType, metricFile;
-    MetricResult metric;
-    std::string pngFile;  // "" without -plot
+    bool functions = false;  // -functions: the series of controlDict's functions (solverFunctions.H)
 };
 
 // Runs the whole tool; progress and results go to log. FatalError for a

@@ -1,12 +1,11 @@
 #include "probeHistory.H"
 #include "caseIO/timeDirectories.H"
-#include "gnuplotPlot.H"
-#include "referenceData.H"
 #include "samplerRegistry.H"
+#include "solverFunctions.H"
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <memory>
+#include <map>
 
 namespace fs = std::filesystem;
 
@@ -14,18 +13,7 @@ namespace sph
 {
 namespace
 {
-struct SamplerSetup
-{
-    std::unique_ptr<Sampler> sampler;
-    bool hasReference = false;
-    ReferenceSpec reference;
-    Curve referenceCurve;
-    bool hasMetric = false;
-    MetricSpec metric;
-    Dictionary dict;
-};
-
-std::vector<SamplerSetup> readSamplers(const std::string& caseDir)
+std::vector<SamplerSetup> readProbeHistoryDict(const std::string& caseDir)
 {
     const std::string path = (fs::path(caseDir) / probeHistoryDictName).string();
     std::error_code ec;
@@ -34,32 +22,7 @@ std::vector<SamplerSetup> readSamplers(const std::string& caseDir)
                          SourceLocation{path});
     const Dictionary top = Dictionary::readFile(path);
     top.checkKeywords({"samplers"});
-    const Dictionary& samplers = top.subDict("samplers");
-    std::vector<SamplerSetup> setups;
-    for (const Entry& e : samplers.entries())
-    {
-        if (!e.isDict()) samplers.fail(e.keyword, "sampler '" + e.keyword + "' must be a dictionary { type ...; }");
-        const Dictionary& d = *e.dict;
-        SamplerSetup s;
-        s.sampler = newSampler(e.keyword, d);
-        s.dict = d;
-        if (d.found("reference"))
-        {
-            s.hasReference = true;
-            s.reference = readReferenceSpec(d.subDict("reference"), caseDir);
-            s.referenceCurve = readReferenceCsv(s.reference.file, s.reference.xColumn, s.reference.yColumn,
-                                                d.entry("reference").where, s.reference.select);
-        }
-        if (d.found("metric"))
-        {
-            s.metric = readMetricSpec(d.subDict("metric"));
-            if (s.metric.needsReferenceCurve() && !s.hasReference)
-                d.fail("metric", "a metric needs a reference { file ...; } to compare with (type " + s.metric.type +
-                                     "; the scalar metrics give their reference value in metric { } instead)");
-            s.hasMetric = true;
-        }
-        setups.push_back(std::move(s));
-    }
+    std::vector<SamplerSetup> setups = readSamplerSetups(top.subDict("samplers"), caseDir);
     if (setups.empty())
     {
         std::string types;
@@ -76,89 +39,12 @@ std::string valueText(double v)
     return buf;
 }
 
-// index of the sampled column `column` ("" = the first) that the entry
-// `column` of the sub-dictionary `where` names
-std::size_t columnIndex(const SamplerSetup& s, const std::vector<std::string>& columns, const std::string& column,
-                        const std::string& where)
-{
-    if (column.empty()) return 0;
-    const auto it = std::find(columns.begin(), columns.end(), column);
-    if (it != columns.end()) return std::size_t(it - columns.begin());
-    std::string list;
-    for (const std::string& c : columns) list += " " + c;
-    s.dict.subDict(where).fail("column", "sampler '" + s.sampler->name() + "' has no column '" + column +
-                                             "'; its columns are:" + list);
-}
-
-// the sampled curve a metric measures and its result
-MetricResult evaluateMetric(const SamplerSetup& s, const SampledSeries& series, std::size_t refColumn)
-{
-    Curve sampled;
-    if (s.metric.needsReferenceCurve())
-    {
-        for (std::size_t i = 0; i < series.times.size(); ++i)
-        {
-            sampled.x.push_back(series.times[i] * s.reference.xScale);
-            sampled.y.push_back(series.rows[i][refColumn] * s.reference.yScale);
-        }
-        return s.metric.function(sampled, s.referenceCurve, s.metric.filter);
-    }
-    const std::size_t column = columnIndex(s, series.columns, s.metric.column, "metric");
-    for (std::size_t i = 0; i < series.times.size(); ++i)
-    {
-        sampled.x.push_back(series.times[i]);
-        sampled.y.push_back(series.rows[i][column]);
-    }
-    return s.metric.scalarFunction(sampled, s.metric.referenceValue, s.metric.filter);
-}
-
-// "Martin & Moyce (1952)" or "period 0.276874"
-std::string comparedWith(const SamplerSetup& s)
-{
-    if (s.metric.needsReferenceCurve()) return s.reference.title;
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%g", s.metric.referenceValue);
-    return s.metric.referenceKeyword + " " + buf;
-}
-
-void plot(const SamplerSetup& s, SamplerReport& r, const std::string& caseDir, std::size_t refColumn)
-{
-    PlotRequest req;
-    req.png = (fs::path(samplerOutputDir(caseDir, r.name)) / (r.name + ".png")).string();
-    req.title = r.name + " (" + r.type + ")";
-    if (s.hasReference)
-    {
-        const std::string refData = (fs::path(samplerOutputDir(caseDir, r.name)) / (r.name + ".reference.dat")).string();
-        std::string text = "# " + s.reference.title + ": " + s.reference.file + "\n# " + s.reference.xColumn + " " +
-                           s.reference.yColumn + "\n";
-        for (std::size_t k = 0; k < s.referenceCurve.x.size(); ++k)
-            text += valueText(s.referenceCurve.x[k]) + " " + valueText(s.referenceCurve.y[k]) + "\n";
-        writeTextFile(refData, text);
-        req.xLabel = s.reference.xColumn + " = time * " + valueText(s.reference.xScale);
-        req.yLabel = s.reference.yColumn + " = " + r.series.columns[refColumn] + " * " + valueText(s.reference.yScale);
-        if (r.hasMetric) req.title += ", " + r.metricType + ": " + metricText(r.metric);
-        req.series.push_back({r.dataFile, 1, int(refColumn) + 2, s.reference.xScale, s.reference.yScale,
-                              "sphFsiFoam " + r.series.columns[refColumn], false});
-        req.series.push_back({refData, 1, 2, 1, 1, s.reference.title, true});
-    }
-    else
-    {
-        req.xLabel = "time [s]";
-        req.yLabel = r.series.columns.size() == 1 ? r.series.columns[0] : "value";
-        if (r.hasMetric) req.title += ", " + r.metricType + ": " + metricText(r.metric);
-        for (std::size_t c = 0; c < r.series.columns.size(); ++c)
-            req.series.push_back({r.dataFile, 1, int(c) + 2, 1, 1, r.series.columns[c], false});
-    }
-    plotPng(req);
-    r.pngFile = req.png;
-}
-}
-
-std::vector<SamplerReport> runProbeHistory(const ProbeHistoryOptions& options, std::ostream& log)
+// probeHistory on written states: every sampler samples every selected time
+std::vector<SamplerReport> sampleWrittenStates(const ProbeHistoryOptions& options, std::vector<SamplerSetup>& setups,
+                                               std::ostream& log)
 {
     const std::string& caseDir = options.caseDir;
-    const auto all = listTimes(caseDir);  // FatalError for a missing case directory
-    std::vector<SamplerSetup> setups = readSamplers(caseDir);
+    const auto all = listTimes(caseDir);
     const auto times = selectTimes(caseDir, options.times);
 
     std::vector<std::string> required;
@@ -171,12 +57,7 @@ std::vector<SamplerReport> runProbeHistory(const ProbeHistoryOptions& options, s
     for (SamplerSetup& s : setups)
     {
         s.sampler->start(initial);
-        SamplerReport r;
-        r.name = s.sampler->name();
-        r.type = s.sampler->type();
-        r.series.columns = s.sampler->columns();
-        r.dataFile = samplerDataPath(caseDir, r.name, times.front().second);
-        reports.push_back(std::move(r));
+        reports.push_back(newSamplerReport(s, samplerDataPath(caseDir, s.sampler->name(), times.front().second)));
         log << "Sampler " << s.sampler->name() << " (" << s.sampler->type() << ")\n";
         for (const std::string& line : s.sampler->description()) log << "    " << line << "\n";
     }
@@ -199,34 +80,98 @@ std::vector<SamplerReport> runProbeHistory(const ProbeHistoryOptions& options, s
         }
     }
     log << "\n";
-
     for (std::size_t k = 0; k < setups.size(); ++k)
     {
-        SamplerSetup& s = setups[k];
-        SamplerReport& r = reports[k];
-        writeSamplerData(r.dataFile, *s.sampler, r.series);
-        log << "Wrote " << r.dataFile << "\n";
-        std::size_t refColumn = 0;
-        if (s.hasReference) refColumn = columnIndex(s, r.series.columns, s.reference.column, "reference");
-        if (s.hasMetric)
-        {
-            r.hasMetric = true;
-            r.metricType = s.metric.type;
-            r.metric = evaluateMetric(s, r.series, refColumn);
-            r.metricFile = (fs::path(samplerOutputDir(caseDir, r.name)) / (r.name + ".metric")).string();
-            writeTextFile(r.metricFile, metricFileText(r.metric));
-            log << r.name << ": " << r.metricType << " against " << comparedWith(s) << ": " << metricText(r.metric)
-                << "\nWrote " << r.metricFile << "\n";
-            if (r.metric.missed)
-                log << "Warning: " << r.metric.missed << " reference point(s) lie beyond the sampled curve "
-                    << "(not reached or outside the sampled times) and are not in the metric\n";
-        }
-        if (options.plot)
-        {
-            plot(s, r, caseDir, refColumn);
-            log << "Wrote " << r.pngFile << "\n";
-        }
+        writeSamplerData(reports[k].dataFile, *setups[k].sampler, reports[k].series);
+        log << "Wrote " << reports[k].dataFile << "\n";
     }
+    return reports;
+}
+
+// the start-time folders of postProcessing/<name> that hold <name>.dat, in time order
+std::vector<std::pair<double, std::string>> startTimeFolders(const std::string& caseDir, const std::string& name)
+{
+    std::vector<std::pair<double, std::string>> folders;
+    std::error_code ec;
+    const fs::path dir = samplerOutputDir(caseDir, name);
+    for (const auto& e : fs::directory_iterator(dir, ec))
+    {
+        const std::string folder = e.path().filename().string();
+        char* end = nullptr;
+        const double t = std::strtod(folder.c_str(), &end);
+        if (end == folder.c_str() || *end != '\0') continue;
+        if (fs::is_regular_file(e.path() / (name + ".dat"), ec)) folders.emplace_back(t, folder);
+    }
+    std::sort(folders.begin(), folders.end());
+    return folders;
+}
+
+// probeHistory -functions: the series the solver sampled in the loop, every
+// start-time folder concatenated in time order (a later folder, a restarted
+// run, replaces the rows of earlier ones from its first time on), written
+// to postProcessing/<name>/<name>.all.dat
+std::vector<SamplerReport> collectFunctionSeries(const ProbeHistoryOptions& options,
+                                                 const std::vector<SamplerSetup>& setups, std::ostream& log)
+{
+    const std::string& caseDir = options.caseDir;
+    std::vector<SamplerReport> reports;
+    for (const SamplerSetup& s : setups)
+    {
+        const std::string name = s.sampler->name();
+        const auto folders = startTimeFolders(caseDir, name);
+        if (folders.empty())
+            s.dict.fail("type", "function '" + name + "' has no output: no postProcessing/" + name +
+                                    "/<startTime>/" + name + ".dat in '" + caseDir + "' (run sphFsiFoam first)");
+        SampledSeries all;
+        for (std::size_t k = 0; k < folders.size(); ++k)
+        {
+            const std::string path = samplerDataPath(caseDir, name, folders[k].second);
+            const SampledSeries part = readSamplerData(path);
+            if (k == 0) all.columns = part.columns;
+            if (part.columns != all.columns)
+                throw FatalError("Bad sampler data", "the columns of " + path + " differ from those of " +
+                                 samplerDataPath(caseDir, name, folders[0].second), SourceLocation{path});
+            const double next = k + 1 < folders.size() ? folders[k + 1].first : 0;
+            for (std::size_t r = 0; r < part.times.size(); ++r)
+                if (k + 1 == folders.size() || part.times[r] < next)
+                {
+                    all.times.push_back(part.times[r]);
+                    all.rows.push_back(part.rows[r]);
+                }
+            log << "Read " << path << " (" << part.times.size() << " rows)\n";
+        }
+        SamplerReport r;
+        r.name = name;
+        r.type = s.sampler->type();
+        r.series = std::move(all);
+        r.dataFile = (fs::path(samplerOutputDir(caseDir, name)) / (name + ".all.dat")).string();
+        writeSamplerData(r.dataFile, *s.sampler, r.series);
+        log << "Wrote " << r.dataFile << " (" << r.series.times.size() << " rows from " << folders.size()
+            << " start time" << (folders.size() > 1 ? "s" : "") << ")\n";
+        reports.push_back(std::move(r));
+    }
+    return reports;
+}
+}
+
+std::vector<SamplerReport> runProbeHistory(const ProbeHistoryOptions& options, std::ostream& log)
+{
+    listTimes(options.caseDir);  // FatalError for a missing case directory, before its dictionaries
+    std::vector<SamplerSetup> setups;
+    if (options.functions)
+    {
+        setups = readFunctionSetups(options.caseDir);
+        if (setups.empty())
+            throw FatalError("No functions", "system/controlDict of case '" + options.caseDir +
+                             "' has no functions { } (the samplers the solver runs in the time loop)",
+                             SourceLocation{(fs::path(options.caseDir) / "system" / "controlDict").string()});
+    }
+    else
+        setups = readProbeHistoryDict(options.caseDir);
+    std::vector<SamplerReport> reports =
+        options.functions ? collectFunctionSeries(options, setups, log) : sampleWrittenStates(options, setups, log);
+    for (std::size_t k = 0; k < setups.size(); ++k)
+        finishSamplerReport(setups[k], reports[k], options.caseDir, options.plot, log);
     return reports;
 }
 }

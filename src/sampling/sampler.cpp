@@ -5,7 +5,9 @@ namespace sph
 {
 std::vector<std::string> samplerKeywords(std::vector<std::string> own)
 {
-    for (const char* k : {"type", "reference", "metric"}) own.push_back(k);
+    // executeInterval: the solver's in-loop sampling (solverFunctions.H); a
+    // post-processing run samples every selected state
+    for (const char* k : {"type", "reference", "metric", "executeInterval"}) own.push_back(k);
     return own;
 }
 

@@ -24,6 +24,11 @@ std::string samplerDataPath(const std::string& caseDir, const std::string& name,
 // Creates the folders and writes the file atomically; FatalError naming it on failure.
 void writeSamplerData(const std::string& path, const Sampler& sampler, const SampledSeries& series);
 
+// Reads a file writeSamplerData wrote: the columns of its last '#' line
+// (after Time) and its rows; FatalError naming the file and line of a row
+// with another number of values or a value that is not a number.
+SampledSeries readSamplerData(const std::string& path);
+
 // Writes text to path atomically (folders created).
 void writeTextFile(const std::string& path, const std::string& text);
 }

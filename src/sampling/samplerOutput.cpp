@@ -2,6 +2,7 @@
 #include "caseIO/atomicFile.H"
 #include "sphCore/fatalError.H"
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -36,6 +37,48 @@ void writeTextFile(const std::string& path, const std::string& text)
         }
     }
     commitTempFile(tmp, path);
+}
+
+SampledSeries readSamplerData(const std::string& path)
+{
+    std::ifstream in(path);
+    if (!in) throw FatalError("Cannot read file", "cannot open '" + path + "'", SourceLocation{path});
+    SampledSeries series;
+    std::string line;
+    int lineNumber = 0;
+    while (std::getline(in, line))
+    {
+        ++lineNumber;
+        if (line.empty()) continue;
+        std::istringstream words(line[0] == '#' ? line.substr(1) : line);
+        if (line[0] == '#')
+        {
+            std::string first, w;
+            words >> first;
+            if (first != "Time") continue;
+            series.columns.clear();
+            while (words >> w) series.columns.push_back(w);
+            continue;
+        }
+        std::vector<double> values;
+        std::string w;
+        while (words >> w)
+        {
+            char* end = nullptr;
+            const double v = std::strtod(w.c_str(), &end);
+            if (end == w.c_str() || *end != '\0')
+                throw FatalError("Bad sampler data", "'" + w + "' is not a number",
+                                 SourceLocation{path, lineNumber, lineNumber});
+            values.push_back(v);
+        }
+        if (values.size() != series.columns.size() + 1)
+            throw FatalError("Bad sampler data", "a row of " + std::to_string(values.size()) +
+                             " values; the header names Time and " + std::to_string(series.columns.size()) +
+                             " columns", SourceLocation{path, lineNumber, lineNumber});
+        series.times.push_back(values[0]);
+        series.rows.emplace_back(values.begin() + 1, values.end());
+    }
+    return series;
 }
 
 void writeSamplerData(const std::string& path, const Sampler& sampler, const SampledSeries& series)

@@ -2,6 +2,7 @@
 #include "bodySampler.H"
 #include "forceSampler.H"
 #include "frontSampler.H"
+#include "heightSampler.H"
 #include "particleSampler.H"
 #include "pointSampler.H"
 
@@ -13,6 +14,7 @@ const std::map<std::string, SamplerFactory>& samplerTypes()
         {"body", &BodySampler::create},
         {"force", &ForceSampler::create},
         {"front", &FrontSampler::create},
+        {"height", &HeightSampler::create},
         {"particle", &ParticleSampler::create},
         {"point", &PointSampler::create},
     };

@@ -23,7 +23,7 @@ struct StructureLoads
     WendlandC2 kernel;
     Pair momentum;
     const CellIndex* solidList;
-    const CellIndex* nearBoundary;  // particle-indexed (SelectParticles)
+    const std::uint8_t* nearBoundary;  // particle-indexed (FlagNearBoundary)
     const std::int32_t* tag;
     real *ax, *ay, *az;             // particle-indexed rates (the solid's, completed here)
     real* fluidForce;               // 3 n

@@ -3,12 +3,12 @@
 // and write per-particle results. Switched-off terms are template parameters,
 // so a scheme without them compiles to loops that do not contain them.
 //
-// Once per step, after the sort by cell (SelectParticles, then flaggedIndices of
-// particleLists.H):
+// Once per step, after the sort by cell (FlagFluid and FlagNearBoundary, each
+// followed by flaggedIndices of particleLists.H):
 //   the list of fluid particles and the list of boundary particles (walls and,
 //   in a coupled scene, structure particles) that have a fluid particle in one
-//   of the 27 cells around them (a superset of the boundary particles that any
-//   fluid particle sees: cells are >= 2h). Walls beyond get p = 0, rho = rho0,
+//   of the cells within the grid's reach around them (a superset of the
+//   boundary particles that any fluid particle sees: the reach covers 2h). Walls beyond get p = 0, rho = rho0,
 //   v_w = v (ResetNonFluid), the values of a wall without fluid neighbours, and
 //   no pass visits them. The passes run over these lists (OverList), so the
 //   threads share equal work and the far walls cost nothing.
@@ -100,39 +100,48 @@ struct MarkFluidCells
     SPH_HD void operator()(std::size_t c) const
     {
         std::uint8_t found = 0;
-        const CellIndex s = grid.cellStart[c];
-        if (s != emptyCell)
-            for (CellIndex j = s; j < grid.cellEnd[c] && !found; ++j)
-                found = kind[j] == std::int8_t(ParticleKind::fluid);
+        for (CellIndex j = grid.cellStart[c]; j < grid.cellStart[c + 1] && !found; ++j)
+            found = kind[j] == std::int8_t(ParticleKind::fluid);
         hasFluid[c] = found;
     }
 };
 
-// isFluid[i], and nearBoundary[i] = 1 for a wall or structure particle with
-// fluid in one of its 27 cells
-struct SelectParticles
+// flag[i] = 1 for a fluid particle
+struct FlagFluid
+{
+    const std::int8_t* kind;
+    CellIndex* flag;
+    SPH_HD void operator()(std::size_t i) const { flag[i] = kind[i] == std::int8_t(ParticleKind::fluid); }
+};
+
+// nearBoundary[i] = flag[i] = 1 for a wall or structure particle with fluid
+// in one of the cells within the grid's reach around it
+struct FlagNearBoundary
 {
     GridView grid;
     const real *x, *y, *z;
     const std::int8_t* kind;
     const std::uint8_t* cellHasFluid;
-    CellIndex *isFluid, *nearBoundary;
+    std::uint8_t* nearBoundary;
+    CellIndex* flag;
     SPH_HD bool fluidAround(std::size_t i) const
     {
         const int cx = grid.clampCoord(x[i], grid.originX, grid.nx);
         const int cy = grid.clampCoord(y[i], grid.originY, grid.ny);
         const int cz = grid.clampCoord(z[i], grid.originZ, grid.nz);
-        for (int kz = cz > 0 ? cz - 1 : 0; kz <= cz + 1 && kz < grid.nz; ++kz)
-            for (int ky = cy > 0 ? cy - 1 : 0; ky <= cy + 1 && ky < grid.ny; ++ky)
-                for (int kx = cx > 0 ? cx - 1 : 0; kx <= cx + 1 && kx < grid.nx; ++kx)
+        const int r = grid.reach;
+        for (int kz = cz > r ? cz - r : 0; kz <= cz + r && kz < grid.nz; ++kz)
+            for (int ky = cy > r ? cy - r : 0; ky <= cy + r && ky < grid.ny; ++ky)
+                for (int kx = cx > r ? cx - r : 0; kx <= cx + r && kx < grid.nx; ++kx)
                     if (cellHasFluid[(kz * grid.ny + ky) * grid.nx + kx]) return true;
         return false;
     }
     SPH_HD void operator()(std::size_t i) const
     {
-        isFluid[i] = kind[i] == std::int8_t(ParticleKind::fluid);
-        nearBoundary[i] = (kind[i] == std::int8_t(ParticleKind::wall) || kind[i] == std::int8_t(ParticleKind::solid)) &&
+        const bool near = (kind[i] == std::int8_t(ParticleKind::wall) || kind[i] == std::int8_t(ParticleKind::solid)) &&
                           fluidAround(i);
+        nearBoundary[i] = near;
+        flag[i] = near;
     }
 };
 
@@ -143,7 +152,7 @@ struct SelectParticles
 struct ResetNonFluid
 {
     StateView s;
-    const CellIndex* nearBoundary;
+    const std::uint8_t* nearBoundary;
     real rho0;
     real* noSlip;  // 3 n, or nullptr
     std::size_t n;

@@ -9,33 +9,33 @@ namespace sph
 {
 namespace particleLists
 {
-// list[offset[i]] = i where flag[i] (offset: exclusive scan of flag)
+// list[offset[i]] = i where particle i was flagged (offset: the exclusive
+// scan of the flags, n + 1 entries, so flag i is offset[i + 1] - offset[i])
 struct Compact
 {
-    const CellIndex *flag, *offset;
+    const CellIndex* offset;
     CellIndex* list;
     SPH_HD void operator()(std::size_t i) const
     {
-        if (flag[i]) list[offset[i]] = CellIndex(i);
+        if (offset[i + 1] != offset[i]) list[offset[i]] = CellIndex(i);
     }
 };
 }
 
-// The indices i with flag[i] != 0, in order, into list (resized to flag's
-// size); offsets is scratch of the same size. Returns their count.
+// The indices i < n with flag[i] != 0 (each 0 or 1), in order, into list.
+// flag holds n + 1 entries (the last is set to 0 here) and is replaced by
+// its exclusive scan (in place: no second array). list grows when it is too
+// short (DeviceArray::growTo) and never shrinks; returns the count.
 template <class Exec>
-std::size_t flaggedIndices(const DeviceArray<CellIndex, Exec>& flag, DeviceArray<CellIndex, Exec>& offsets,
-                           DeviceArray<CellIndex, Exec>& list)
+std::size_t flaggedIndices(DeviceArray<CellIndex, Exec>& flag, std::size_t n, DeviceArray<CellIndex, Exec>& list)
 {
-    const std::size_t n = flag.size();
-    list.resize(n);
-    offsets.resize(n);
     if (n == 0) return 0;
-    Exec::exclusiveScan(flag.data(), offsets.data(), n);
-    CellIndex last[2];
-    Exec::toHost(&last[0], offsets.data() + n - 1, 1);
-    Exec::toHost(&last[1], flag.data() + n - 1, 1);
-    Exec::forEach(n, particleLists::Compact{flag.data(), offsets.data(), list.data()});
-    return std::size_t(last[0]) + std::size_t(last[1]);
+    Exec::fill(flag.data() + n, 1, CellIndex(0));
+    Exec::exclusiveScan(flag.data(), flag.data(), n + 1);
+    CellIndex count = 0;
+    Exec::toHost(&count, flag.data() + n, 1);
+    list.growTo(count);
+    Exec::forEach(n, particleLists::Compact{flag.data(), list.data()});
+    return count;
 }
 }

@@ -93,7 +93,7 @@ public:
     std::size_t bytes() const
     {
         std::size_t b = offsets_.bytes() + partner_.bytes() + indexOfSlot_.bytes() + flag_.bytes() +
-                        scan_.bytes() + list_.bytes() + velocityGradient_.bytes() + deformationGradient_.bytes() +
+                        list_.bytes() + velocityGradient_.bytes() + deformationGradient_.bytes() +
                         correction_.bytes();
         for (const auto* a : {&startStress_, &startStrain_, &startDisplacement_}) b += a->bytes();
         return b;
@@ -107,9 +107,9 @@ public:
     void afterSort(DeviceFields<Exec>& f)
     {
         const std::size_t n = f.count();
-        flag_.resize(n);
+        flag_.resize(n + 1);
         Exec::forEach(n, solidDetail::MarkSolid{f.template get<std::int8_t>(fieldName::kind), flag_.data()});
-        count_ = flaggedIndices(flag_, scan_, list_);
+        count_ = flaggedIndices(flag_, n, list_);
         Exec::forEach(indexOfSlot_.size(), solidDetail::FillSlots{indexOfSlot_.data()});
         Exec::forEach(n, solidDetail::ScatterSlots{f.template get<std::int32_t>(fieldName::springSlot),
                                                    indexOfSlot_.data()});
@@ -285,7 +285,7 @@ private:
     solidPasses::SolidMaterialTable table_{};
     bool fracture_ = false;
     DeviceArray<std::int32_t, Exec> offsets_, partner_, indexOfSlot_;
-    DeviceArray<CellIndex, Exec> flag_, scan_, list_;
+    DeviceArray<CellIndex, Exec> flag_, list_;
     std::size_t count_ = 0;
     DeviceArray<real, Exec> startStress_, startStrain_, startDisplacement_, velocityGradient_;
     DeviceArray<real, Exec> deformationGradient_;  // particle-indexed, with hourglass control only

@@ -4,6 +4,7 @@
 #include "caseIO/xdmfSeries.H"
 #include "fluid/timeStepLimits.H"
 #include "particleEngine.H"
+#include "sampling/solverFunctions.H"
 #include "solverSettings.H"
 #include "timeControl.H"
 #include <algorithm>
@@ -203,6 +204,21 @@ std::string writeTime(ParticleEngine& engine, const std::string& caseDir, const 
     return name;
 }
 
+// The engine's current state as the in-loop samplers see it: the fields, the
+// case attributes (bodies, dp, ...) and the time.
+SampledState currentState(ParticleEngine& engine, double t, const std::string& name,
+                          const std::map<std::string, std::string>& caseAttrs)
+{
+    SampledState s;
+    engine.download(s.fields);
+    s.time = t;
+    s.timeName = name;
+    s.path = "the solver's state at t = " + exactText(t);
+    s.meta.attributes = caseAttrs;
+    s.meta.time = t;
+    return s;
+}
+
 std::string vectorText(const Vec3T<double>& v)
 {
     char buf[96];
@@ -393,6 +409,12 @@ void runSolver(const SolverOptions& options)
     WriteSchedule schedule(tc, t, dt);
     WrittenTimes written(caseDir, tc.purgeWrite);
     const std::map<std::string, std::string> caseAttrs = caseAttributes(meta);
+    SolverFunctions functions(caseDir);
+    if (!functions.empty())
+    {
+        functions.start(currentState(*engine, t, startName, caseAttrs), startName);
+        for (const std::string& f : functions.dataFiles()) std::printf("Function output: %s\n", f.c_str());
+    }
     // a fixed step runs while endTime is more than half a step ahead (OpenFOAM);
     // an adjustable one lands on endTime
     const auto running = [&] { return tc.endTime - t > (tc.adjustTimeStep ? 1e-9 * dt : 0.5 * dt); };
@@ -426,10 +448,13 @@ void runSolver(const SolverOptions& options)
             stopUnhealthy(*f, index, t, caseDir, good);
         }
         writtenNow = false;
+        if (!functions.empty() && functions.due(index))
+            functions.sample(currentState(*engine, t, timeName(t, tc.timePrecision), caseAttrs), index);
         if (schedule.due(t, index, dt))
         {
             good = {writeTime(*engine, caseDir, tc, t, index, dt, fixedStep, written, caseAttrs), index};
             writtenNow = true;
+            functions.write();
         }
         const double sincePrint = secondsSince(lastPrint);
         if (index == startIndex + 1 || sincePrint >= progressInterval || !running() || stopSignal)
@@ -448,6 +473,11 @@ void runSolver(const SolverOptions& options)
                     writtenNow ? "the current state is on disk, stopping" : "writing the current state and stopping");
     // the last state is always written (also when endTime is not a write time)
     if (!writtenNow) writeTime(*engine, caseDir, tc, t, index, dt, fixedStep, written, caseAttrs);
+    if (!functions.empty())
+    {
+        functions.sample(currentState(*engine, t, timeName(t, tc.timePrecision), caseAttrs), index, true);
+        functions.write();
+    }
     const double wall = secondsSince(wall0);
     const long steps = index - startIndex;
     if (steps > 0)

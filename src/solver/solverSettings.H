@@ -55,6 +55,7 @@ struct SolverSettings
     double hOverDp = 1.3;    // smoothing length ratio (sphSchemes)
     double h() const { return hOverDp * dp; }
     double supportRadius() const { return 2 * h(); }  // Wendland C2 support
+    int cellsPerSupport = 2;  // neighbour grid cells of edge supportRadius / cellsPerSupport (sphSchemes)
     Vec3T<double> gravity;   // constant/physicalProperties
     Vec3T<double> domainMin, domainMax;  // the neighbour grid covers this box
 

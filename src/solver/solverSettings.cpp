@@ -125,10 +125,19 @@ SolverSettings readSolverSettings(const std::string& caseDir)
 
     const Dictionary schemes = Dictionary::readFile(caseDir + "/system/sphSchemes");
     schemes.checkKeywords({"kernel", "hOverDp", "fluid", "densityDiffusion", "viscosity", "artificialViscosity",
-                           "timeIntegration", "wall", "solid"});
+                           "timeIntegration", "wall", "solid", "neighbourSearch"});
     schemes.getChoiceOr("kernel", {"wendlandC2"}, "wendlandC2");
     s.hOverDp = schemes.getScalarOr("hOverDp", 1.3);
     if (!(s.hOverDp >= 0.5 && s.hOverDp <= 4)) schemes.fail("hOverDp", "hOverDp must be in [0.5, 4]");
+    if (schemes.found("neighbourSearch"))
+    {
+        const Dictionary& n = schemes.subDict("neighbourSearch");
+        n.checkKeywords({"cellsPerSupport"});
+        const long c = n.getIntOr("cellsPerSupport", s.cellsPerSupport);
+        if (c < 1 || c > 3)
+            n.fail("cellsPerSupport", "cellsPerSupport must be 1, 2 or 3 (cells of edge 2h, h or 2h/3)");
+        s.cellsPerSupport = int(c);
+    }
     if (schemes.found("fluid"))
     {
         const Dictionary& f = schemes.subDict("fluid");

@@ -195,7 +195,7 @@ public:
         : settings_(settings),
           grid_(Vec3(real(settings.domainMin.x), real(settings.domainMin.y), real(settings.domainMin.z)),
                 Vec3(real(settings.domainMax.x), real(settings.domainMax.y), real(settings.domainMax.z)),
-                real(settings.supportRadius()))
+                real(settings.supportRadius()), settings.cellsPerSupport)
     {
         fields_.upload(initial);
         if (hasParticles(initial, ParticleKind::solid)) solid_.emplace(settings, fields_);
@@ -225,8 +225,8 @@ public:
     {
         return fields_.deviceBytes() + grid_.deviceBytes() + start_.bytes() + velocityStart_.bytes() +
                densityStart_.bytes() + acceleration_.bytes() + densityRate_.bytes() + viscousStress_.bytes() +
-               noSlipVelocity_.bytes() + cellHasFluid_.bytes() + isFluid_.bytes() + nearBoundary_.bytes() +
-               offsets_.bytes() + fluidList_.bytes() + nearBoundaryList_.bytes() + keep_.bytes() +
+               noSlipVelocity_.bytes() + cellHasFluid_.bytes() + flags_.bytes() + nearBoundary_.bytes() +
+               fluidList_.bytes() + nearBoundaryList_.bytes() + keep_.bytes() +
                structurePressure_.bytes() + structureDensity_.bytes() + structureMass_.bytes() +
                (solid_ ? solid_->bytes() : 0);
     }
@@ -436,13 +436,15 @@ private:
         timed("selectParticles", [&] {
             const std::size_t n = fields_.count();
             const GridView grid = grid_.view();
-            cellHasFluid_.resize(grid_.cellCount());
-            for (auto* a : {&isFluid_, &nearBoundary_}) a->resize(n);
+            cellHasFluid_.growTo(grid_.cellCount());
+            flags_.resize(n + 1);
+            nearBoundary_.resize(n);
             Exec::forEach(grid_.cellCount(), MarkFluidCells{grid, m.kind, cellHasFluid_.data()});
-            Exec::forEach(n, SelectParticles{grid, m.x, m.y, m.z, m.kind, cellHasFluid_.data(), isFluid_.data(),
-                                             nearBoundary_.data()});
-            fluidCount_ = flaggedIndices(isFluid_, offsets_, fluidList_);
-            nearBoundaryCount_ = flaggedIndices(nearBoundary_, offsets_, nearBoundaryList_);
+            Exec::forEach(n, FlagFluid{m.kind, flags_.data()});
+            fluidCount_ = flaggedIndices(flags_, n, fluidList_);
+            Exec::forEach(n, FlagNearBoundary{grid, m.x, m.y, m.z, m.kind, cellHasFluid_.data(), nearBoundary_.data(),
+                                              flags_.data()});
+            nearBoundaryCount_ = flaggedIndices(flags_, n, nearBoundaryList_);
             Exec::forEach(n, ResetNonFluid{stateView(m), nearBoundary_.data(), real(settings_.fluid().rho0),
                                            settings_.viscous ? noSlipVelocity_.data() : nullptr, n, r.ax, r.ay,
                                            r.az, r.drho});
@@ -553,8 +555,8 @@ private:
     DeviceArray<real, Exec> start_, velocityStart_, densityStart_, acceleration_, densityRate_;
     DeviceArray<real, Exec> viscousStress_, noSlipVelocity_;  // only with the viscous term
     // the particles the fluid passes visit (selectParticles)
-    DeviceArray<std::uint8_t, Exec> cellHasFluid_;
-    DeviceArray<CellIndex, Exec> isFluid_, nearBoundary_, offsets_, fluidList_, nearBoundaryList_;
+    DeviceArray<std::uint8_t, Exec> cellHasFluid_, nearBoundary_;
+    DeviceArray<CellIndex, Exec> flags_, fluidList_, nearBoundaryList_;  // flags_: scan scratch of the lists
     // the boundary state of structure particles seen by the water (coupled scenes only)
     bool coupled_ = false;
     DeviceArray<real, Exec> structurePressure_, structureDensity_, structureMass_;

@@ -32,6 +32,13 @@ public:
         ptr_ = Exec::template allocate<T>(n);
         n_ = n;
     }
+    // at least n elements: grows to n and an eighth more when shorter, never
+    // shrinks (for sizes that vary a little from step to step: no
+    // reallocation each step); contents are lost when it grows
+    void growTo(std::size_t n)
+    {
+        if (n > n_) resize(n + n / 8);
+    }
     void upload(const T* host, std::size_t n) { resize(n); Exec::toDevice(ptr_, host, n); }
     void upload(const std::vector<T>& host) { upload(host.data(), host.size()); }
     void download(T* host) const { Exec::toHost(host, ptr_, n_); }

@@ -8,7 +8,6 @@
 #include "hostDevice.H"
 #include "particleFields.H"
 #include <cstdint>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -106,6 +105,9 @@ public:
     // applies order (new position k takes old particle order[k]) to every field
     void reorder(const std::uint32_t* order)
     {
+        std::size_t widest = 0;
+        for (const Buffer& b : buffers_) widest = fieldTypeSize(b.type) > widest ? fieldTypeSize(b.type) : widest;
+        spare_.resize(widest * count_);
         for (Buffer& b : buffers_)
         {
             switch (fieldTypeSize(b.type))
@@ -155,14 +157,14 @@ public:
             std::swap(b.data, shorter);
         }
         count_ = kept;
-        scratch_.clear();  // the spare buffers of reorder() had the old sizes
+        spare_ = DeviceArray<unsigned char, Exec>();  // reorder()'s spare had the old size
     }
 
     std::size_t deviceBytes() const
     {
         std::size_t s = 0;
         for (const Buffer& b : buffers_) s += b.data.bytes();
-        for (const auto& kv : scratch_) s += kv.second.bytes();
+        s += spare_.bytes();
         return s;
     }
 
@@ -194,15 +196,22 @@ private:
         return *b;
     }
 
-    // gathers into a scratch buffer of the same byte size, then swaps: one
-    // spare buffer per distinct field size, reused every step
+    // One spare buffer, one component of the widest type (8 bytes a
+    // particle with the int64 ids), serves every gather: a field that fits
+    // is gathered into it whole and copied back, a larger one component by
+    // component (one extra pass over the fields instead of a spare copy of
+    // the largest field).
     template <class T> void gather(Buffer& b, const std::uint32_t* order)
     {
-        const std::size_t bytes = b.data.size();
-        DeviceArray<unsigned char, Exec>& spare = scratch_[bytes];
-        spare.resize(bytes);
-        gatherInto<T>(b, order, spare, count_);
-        std::swap(b.data, spare);
+        const int perPass = b.data.size() <= spare_.size() ? b.components : 1;
+        const std::size_t bytes = std::size_t(perPass) * count_ * sizeof(T);
+        for (int k = 0; k < b.components; k += perPass)
+        {
+            T* part = reinterpret_cast<T*>(b.data.data()) + std::size_t(k) * count_;
+            Exec::forEach(count_, fieldsDetail::GatherComponents<T>{part, reinterpret_cast<T*>(spare_.data()), order,
+                                                                  count_, count_, perPass});
+            Exec::copy(reinterpret_cast<unsigned char*>(part), spare_.data(), bytes);
+        }
     }
     template <class T>
     void gatherInto(const Buffer& b, const std::uint32_t* order, DeviceArray<unsigned char, Exec>& dst,
@@ -215,6 +224,6 @@ private:
 
     std::size_t count_ = 0;
     std::vector<Buffer> buffers_;
-    std::map<std::size_t, DeviceArray<unsigned char, Exec>> scratch_;
+    DeviceArray<unsigned char, Exec> spare_;  // of reorder()
 };
 }

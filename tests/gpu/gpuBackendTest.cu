@@ -20,11 +20,15 @@ TEST(Gpu, NeighbourSearchMatchesBruteForce)
     const double box = 1.0, radius = 0.05;
     const ParticleFields f = test::randomParticles(20000, box, 5);
     const auto brute = test::bruteForce(f, radius);
-    const auto grid = test::gridSearch<CudaExec>(f, box, radius);
-    std::size_t mismatches = 0;
-    for (std::size_t i = 0; i < brute.count.size(); ++i)
-        if (brute.count[i] != grid.count[i] || brute.idSum[i] != grid.idSum[i]) ++mismatches;
-    EXPECT_EQ(mismatches, 0u);
+    for (int reach : {1, 2, 3})  // cellsPerSupport
+    {
+        SCOPED_TRACE(reach);
+        const auto grid = test::gridSearch<CudaExec>(f, box, radius, reach);
+        std::size_t mismatches = 0;
+        for (std::size_t i = 0; i < brute.count.size(); ++i)
+            if (brute.count[i] != grid.count[i] || brute.idSum[i] != grid.idSum[i]) ++mismatches;
+        EXPECT_EQ(mismatches, 0u);
+    }
 }
 
 TEST(Gpu, FreeFallMatchesAnalyticAndCpu)

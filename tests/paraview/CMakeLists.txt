@@ -13,3 +13,19 @@ target_compile_definitions(paraviewRenderTests PRIVATE
   SPH_PVBATCH="${SPH_PVBATCH}"
   SPH_XVFB_RUN="${SPH_XVFB_RUN}"
   SPH_RENDER_STATE_PY="${CMAKE_CURRENT_SOURCE_DIR}/renderState.py")
+
+# ParaView check of crackSample's crack surface (.vtp, .pvd): checkCrackSurface.py
+# run by pvpython (reading only, no display needed).
+find_program(SPH_PVPYTHON pvpython)
+sph_add_gtest(paraviewCrackSurfaceTests
+  SOURCES crackSurfaceParaviewTest.cpp
+          ${PROJECT_SOURCE_DIR}/tests/unit/sampling/syntheticCase.cpp
+          ${PROJECT_SOURCE_DIR}/tests/unit/sampling/crackLattice.cpp
+  LIBS sphSampling
+  LABELS unit paraview
+  TIMEOUT 120)
+target_include_directories(paraviewCrackSurfaceTests PRIVATE
+  ${PROJECT_SOURCE_DIR}/tests/unit/caseIO ${PROJECT_SOURCE_DIR}/tests/unit/sampling)
+target_compile_definitions(paraviewCrackSurfaceTests PRIVATE
+  SPH_PVPYTHON="${SPH_PVPYTHON}"
+  SPH_CHECK_CRACK_SURFACE_PY="${CMAKE_CURRENT_SOURCE_DIR}/checkCrackSurface.py")

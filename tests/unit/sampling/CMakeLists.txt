@@ -2,7 +2,8 @@ sph_add_gtest(samplingTests
   SOURCES timeSelectionTest.cpp frontTest.cpp particleSamplerTest.cpp bodySamplerTest.cpp
           pointSamplerTest.cpp errorMetricTest.cpp referenceDataTest.cpp probeHistoryTest.cpp
           crackSampleTest.cpp crackTipsTest.cpp forceSamplerTest.cpp
-          syntheticCase.cpp
+          crackSurfaceTest.cpp crackPathTest.cpp heightSamplerTest.cpp
+          syntheticCase.cpp crackLattice.cpp
   LIBS sphSampling
   LABELS unit
   TIMEOUT 60)

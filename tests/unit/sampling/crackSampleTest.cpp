@@ -9,15 +9,7 @@ using namespace sph::test;
 
 namespace
 {
-CrackSampleReport run(const ScratchDirectory& dir, std::string* log = nullptr)
-{
-    CrackSampleOptions o;
-    o.caseDir = dir.str();
-    std::ostringstream os;
-    CrackSampleReport r = runCrackSample(o, os);
-    if (log) *log = os.str();
-    return r;
-}
+CrackSampleReport run(const ScratchDirectory& dir, std::string* log = nullptr) { return crackSampleOf(dir, log); }
 
 std::vector<Particle> plate()
 {
@@ -94,15 +86,7 @@ Lattice springLattice(double radiusFactor = 1.8)
 {
     Lattice l;
     l.solid = lattice({0, 0, 0}, 4, 2, 2, fragmentDp, ParticleKind::solid, 1, 0);
-    const std::size_t n = l.solid.size();
-    l.partners.resize(n);
-    for (std::size_t s = 0; s < n; ++s)
-        for (std::size_t t = 0; t < n; ++t)
-        {
-            double d2 = 0;
-            for (int k = 0; k < 3; ++k) d2 += std::pow(l.solid[s].x[k] - l.solid[t].x[k], 2);
-            if (t != s && std::sqrt(d2) <= radiusFactor * fragmentDp * (1 + 1e-6)) l.partners[s].push_back(t);
-        }
+    l.partners = partnersWithin(l.solid, radiusFactor * fragmentDp);
     return l;
 }
 
@@ -138,7 +122,9 @@ ParticleFields fractureState(const Lattice& l, const SpringRule& broken, double 
 int column(const Lattice& l, std::size_t s) { return int(std::lround(l.solid[s].x[0] / fragmentDp)); }
 bool crossesCut(const Lattice& l, std::size_t s, std::size_t t) { return (column(l, s) <= 1) != (column(l, t) <= 1); }
 
-// the last n words of the data line that starts with time
+// the last n words of the data line that starts with time (the last five:
+// the fragment columns and crackArea, dp^2 = 1e-4 m^2 per broken
+// nearest-neighbour spring)
 std::vector<std::string> lastWords(const std::string& file, const std::string& time, std::size_t n)
 {
     std::istringstream lines(readFile(file));
@@ -212,9 +198,9 @@ TEST(Fragments, aCutThroughThePlateDetachesTwoHalvesAtTheRightState)
     EXPECT_EQ(r.rows[3].fragments->largest(), 8u);
     EXPECT_EQ(r.rows[3].fragments->second(), 7u);
 
-    EXPECT_EQ(lastWords(r.dataFile, "0.1", 4), std::vector<std::string>({"1", "0", "16", "0"}));
-    EXPECT_EQ(lastWords(r.dataFile, "0.3", 4), std::vector<std::string>({"2", "0", "8", "8"}));
-    EXPECT_EQ(lastWords(r.dataFile, "0.4", 4), std::vector<std::string>({"2", "1", "8", "7"}));
+    EXPECT_EQ(lastWords(r.dataFile, "0.1", 5), std::vector<std::string>({"1", "0", "16", "0", "0"}));
+    EXPECT_EQ(lastWords(r.dataFile, "0.3", 5), std::vector<std::string>({"2", "0", "8", "8", "0.0004"}));
+    EXPECT_EQ(lastWords(r.dataFile, "0.4", 5), std::vector<std::string>({"2", "1", "8", "7", "0.0007"}));
     ASSERT_TRUE(r.detachment.has_value());
     EXPECT_EQ(r.detachment->timeName, "0.3");
     ASSERT_FALSE(r.summaryFile.empty());
@@ -257,7 +243,7 @@ TEST(Fragments, minParticlesTurnsSmallPiecesIntoDebris)
     EXPECT_EQ(r.rows[0].fragments->bodies[0].sizes, std::vector<std::size_t>({12}));
     EXPECT_EQ(r.rows[0].fragments->debris(), 4u);
     EXPECT_FALSE(r.detachment.has_value());
-    EXPECT_EQ(lastWords(r.dataFile, "0.1", 4), std::vector<std::string>({"1", "4", "12", "0"}));
+    EXPECT_EQ(lastWords(r.dataFile, "0.1", 5), std::vector<std::string>({"1", "4", "12", "0", "0.0004"}));
 }
 
 TEST(Fragments, springRadiusComesFromSphSchemes)
@@ -297,7 +283,7 @@ TEST(Fragments, statesWithoutSpringFieldsKeepMinusOneAndNoSummary)
     EXPECT_FALSE(r.rows[0].fragments.has_value());
     EXPECT_FALSE(r.fragmentsCounted);
     EXPECT_TRUE(r.summaryFile.empty());
-    EXPECT_EQ(lastWords(r.dataFile, "0.1", 4), std::vector<std::string>({"-1", "-1", "-1", "-1"}));
+    EXPECT_EQ(lastWords(r.dataFile, "0.1", 5), std::vector<std::string>({"-1", "-1", "-1", "-1", "-1"}));
 }
 
 TEST(Fragments, dictionaryErrors)

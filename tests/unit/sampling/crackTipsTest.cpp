@@ -237,7 +237,7 @@ TEST(CrackSampleCrack, seriesGivesInitiationBranchingLengthAndSpeed)
         for (std::string w; ls >> w;) rows.back().push_back(w);
     }
     ASSERT_EQ(rows.size(), 4u);
-    ASSERT_EQ(rows[0].size(), 17u);  // the 4 fragment columns last: -1 without the spring fields
+    ASSERT_EQ(rows[0].size(), 18u);  // the 4 fragment columns and crackArea last: -1 without the spring fields
     EXPECT_EQ(rows[0][7], "0");     // branches
     EXPECT_EQ(rows[0][9], "nan");   // tipX
     EXPECT_EQ(rows[3][7], "2");

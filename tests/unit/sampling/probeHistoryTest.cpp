@@ -133,7 +133,7 @@ TEST_F(MovingFront, errorsAreClearAndLocated)
 {
     dict("front { type frnt; }");
     std::string e = errorOf([&] { run(dir); });
-    EXPECT_NE(e.find("'frnt' is not valid; valid choices: body force front particle point; did you mean 'front'?"),
+    EXPECT_NE(e.find("'frnt' is not valid; valid choices: body force front height particle point; did you mean 'front'?"),
               std::string::npos) << e;
     EXPECT_NE(e.find("probeHistoryDict:4"), std::string::npos) << e;
 

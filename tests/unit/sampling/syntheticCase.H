@@ -3,6 +3,7 @@
 // sampled answer is known exactly.
 #pragma once
 #include "scratchDirectory.H"
+#include "sampling/crackSample.H"
 #include "caseIO/stateFile.H"
 #include "sphCore/hostDevice.H"
 #include "sphCore/particleKind.H"
@@ -39,6 +40,13 @@ void writeTime(const ScratchDirectory& dir, double t, const ParticleFields& fiel
 // nx*ny*nz lattice of spacing dp from origin, kind/body given, ids from firstId
 std::vector<Particle> lattice(std::array<double, 3> origin, int nx, int ny, int nz, double dp, ParticleKind kind,
                               int body, std::int64_t firstId);
+
+// by brute force: for each particle s, the particles t != s within radius
+// of it (with a relative tolerance of 1e-6), in index order
+std::vector<std::vector<std::size_t>> partnersWithin(const std::vector<Particle>& particles, double radius);
+
+// runCrackSample on the case dir, its log in *log when given
+CrackSampleReport crackSampleOf(const ScratchDirectory& dir, std::string* log = nullptr);
 
 // writes <dir>/<relative> with text (folders created)
 void writeFile(const ScratchDirectory& dir, const std::string& relative, const std::string& text);

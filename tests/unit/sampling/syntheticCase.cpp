@@ -1,4 +1,5 @@
 #include "syntheticCase.H"
+#include <cmath>
 #include "caseIO/timeDirectories.H"
 #include <filesystem>
 #include <fstream>
@@ -96,5 +97,27 @@ std::string readFile(const std::string& path)
     std::stringstream ss;
     ss << in.rdbuf();
     return ss.str();
+}
+std::vector<std::vector<std::size_t>> partnersWithin(const std::vector<Particle>& particles, double radius)
+{
+    std::vector<std::vector<std::size_t>> partners(particles.size());
+    for (std::size_t s = 0; s < particles.size(); ++s)
+        for (std::size_t t = 0; t < particles.size(); ++t)
+        {
+            double d2 = 0;
+            for (int k = 0; k < 3; ++k) d2 += std::pow(particles[s].x[k] - particles[t].x[k], 2);
+            if (t != s && std::sqrt(d2) <= radius * (1 + 1e-6)) partners[s].push_back(t);
+        }
+    return partners;
+}
+
+CrackSampleReport crackSampleOf(const ScratchDirectory& dir, std::string* log)
+{
+    CrackSampleOptions o;
+    o.caseDir = dir.str();
+    std::ostringstream os;
+    CrackSampleReport r = runCrackSample(o, os);
+    if (log) *log = os.str();
+    return r;
 }
 }

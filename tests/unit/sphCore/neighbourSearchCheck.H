@@ -83,12 +83,12 @@ inline NeighbourResult bruteForce(const ParticleFields& f, double radius)
 }
 
 template <class Exec>
-NeighbourResult gridSearch(const ParticleFields& host, double box, double radius)
+NeighbourResult gridSearch(const ParticleFields& host, double box, double radius, int reach = 1)
 {
     DeviceFields<Exec> fields;
     fields.upload(host);
     const std::size_t n = host.count();
-    NeighbourGrid<Exec> grid(Vec3(0, 0, 0), Vec3(real(box), real(box), real(box)), real(radius));
+    NeighbourGrid<Exec> grid(Vec3(0, 0, 0), Vec3(real(box), real(box), real(box)), real(radius), reach);
     const CellIndex* order = grid.build(fields.template get<real>(fieldName::position, 0),
                                         fields.template get<real>(fieldName::position, 1),
                                         fields.template get<real>(fieldName::position, 2), n);

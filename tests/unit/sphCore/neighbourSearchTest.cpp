@@ -29,6 +29,29 @@ TEST(NeighbourSearch, MatchesBruteForceOnRandomParticles)
     EXPECT_GT(mean, 4.0);
 }
 
+TEST(NeighbourSearch, SmallerCellsFindTheSameNeighbours)
+{
+    // cells of edge radius / 2 and radius / 3 (cellsPerSupport 2 and 3),
+    // particles outside the box included: the same neighbours as brute force
+    const double box = 0.5, radius = 0.09;
+    ParticleFields f = test::randomParticles(2000, box, 5);
+    real* p = f.get<real>(fieldName::position);
+    p[0] = real(-0.02);
+    p[2 * 2000 + 3] = real(0.52);
+    const auto brute = test::bruteForce(f, radius);
+    for (int reach : {2, 3})
+    {
+        SCOPED_TRACE(reach);
+        expectSame(brute, test::gridSearch<HostExec>(f, box, radius, reach));
+    }
+}
+
+TEST(NeighbourSearch, ReachOutsideOneToThreeIsRefused)
+{
+    for (int reach : {0, 4})
+        EXPECT_THROW(NeighbourGrid<HostExec>(Vec3(0, 0, 0), Vec3(1, 1, 1), real(0.1), reach), FatalError);
+}
+
 TEST(NeighbourSearch, CellsLargerThanRadiusAndClampedOutliers)
 {
     // radius not dividing the box; particles outside the box are clamped into
