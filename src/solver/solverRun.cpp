@@ -309,7 +309,9 @@ void checkFixedDeltaT(const TimeControl& tc, const SolverSettings& s, double max
                           "deltaT %g is above the %s stability limit %.4g s (%s with C = %g, h = %g); "
                           "use deltaT %.2g or smaller, or 'adjustTimeStep yes;'",
                           tc.deltaT, n.name, n.limit, n.formula, n.coefficient, s.h(), 0.95 * n.limit);
-            throw FatalError("Unstable time step", buf, tc.deltaTWhere);
+            if (!tc.allowDeltaTAboveLimit) throw FatalError("Unstable time step", buf, tc.deltaTWhere);
+            std::printf("Warning: %s (allowDeltaTAboveLimit yes: running anyway, %.3g times the limit)\n", buf,
+                        tc.deltaT / n.limit);
         }
 }
 

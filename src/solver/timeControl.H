@@ -16,6 +16,9 @@ struct TimeControl
     double deltaT = 0;          // fixed step, or the first step when adjustTimeStep
     SourceLocation deltaTWhere; // where deltaT was set (for the stability check's message)
     bool adjustTimeStep = false;
+    // a fixed deltaT above a predicted stability limit runs (with a warning)
+    // instead of being refused: for measuring where a scheme really breaks
+    bool allowDeltaTAboveLimit = false;
     double maxCo = 0.25;        // acoustic Courant number when adjustTimeStep
     double maxDeltaT = 1e300;
     WriteControl writeControl = WriteControl::runTime;

@@ -9,7 +9,8 @@ TimeControl TimeControl::read(const std::string& caseDir)
     const Dictionary d = Dictionary::readFile(caseDir + "/system/controlDict");
     d.checkKeywords({"application", "startFrom", "startTime", "stopAt", "endTime", "deltaT", "writeControl",
                      "writeInterval", "purgeWrite", "writeFormat", "writePrecision", "timePrecision",
-                     "adjustTimeStep", "maxCo", "maxDeltaT", "functions", "runTimeModifiable"});
+                     "adjustTimeStep", "maxCo", "maxDeltaT", "functions", "runTimeModifiable",
+                     "allowDeltaTAboveLimit"});
     TimeControl tc;
     const std::string sf = d.getChoiceOr("startFrom", {"startTime", "firstTime", "latestTime"}, "latestTime");
     tc.startFrom = sf == "startTime" ? StartFrom::startTime
@@ -21,6 +22,7 @@ TimeControl TimeControl::read(const std::string& caseDir)
     tc.deltaT = d.getPositive("deltaT", &dimTime);
     tc.deltaTWhere = d.entry("deltaT").where;
     tc.adjustTimeStep = d.getBoolOr("adjustTimeStep", false);
+    tc.allowDeltaTAboveLimit = d.getBoolOr("allowDeltaTAboveLimit", false);
     tc.maxCo = d.getScalarOr("maxCo", tc.maxCo);
     if (!(tc.maxCo > 0 && tc.maxCo <= 1)) d.fail("maxCo", "maxCo must be in (0, 1]");
     tc.maxDeltaT = d.getScalarOr("maxDeltaT", tc.maxDeltaT, &dimTime);

@@ -26,3 +26,21 @@ TEST(TimeStepRefusal, UnstableFixedDeltaTStopsBeforeTheFirstStep)
     ASSERT_EQ(listTimes(c).size(), 1u);  // only 0/ from blockParticles
     std::filesystem::remove_all(c);
 }
+
+// allowDeltaTAboveLimit yes: the same step runs, with the warning, for
+// measuring where a scheme really breaks (docs/stability.md)
+TEST(TimeStepRefusal, AllowDeltaTAboveLimitRunsWithAWarning)
+{
+    const std::string c = preparedTutorial("hydrostaticTank", "allowed",
+                                           {{"system/blockParticlesDict", "dp", "0.01"},
+                                            {"system/controlDict", "deltaT", "1e-3"},
+                                            {"system/controlDict", "endTime", "0.01"},
+                                            {"system/controlDict", "allowDeltaTAboveLimit", "yes"}});
+    const RunResult r = runOnCase(SPH_SPHFSIFOAM_EXE, c, "-device cpu");
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("Warning: deltaT 0.001 is above the acoustic stability limit 0.00025 s"),
+              std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("running anyway, 4 times the limit"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("10 steps in"), std::string::npos) << r.output;
+    std::filesystem::remove_all(c);
+}
