@@ -26,7 +26,7 @@ endfunction()
 foreach(dir
     unit/sphCore unit/dictionary unit/caseIO unit/particleGeneration
     unit/fluid unit/solid unit/solver unit/sampling
-    regression tutorials applications study paraview gpu fuzz)
+    regression tutorials applications study stability paraview gpu fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
