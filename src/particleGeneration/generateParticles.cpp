@@ -230,6 +230,11 @@ GeneratedCase generateParticles(const BlockParticlesSpec& spec)
                              body.where);
         body.sites.swap(kept);
         body.info.particles = body.sites.size();
+        if (body.info.kind == ParticleKind::wall && body.info.removedOutsideDomain > 0)
+            out.warnings.push_back(body.what + ": " + std::to_string(body.info.removedOutsideDomain) +
+                                   " of its particles lie outside the domain and are not made, so the wall is "
+                                   "thinner there than its layers (or missing): widen the domain if the fluid "
+                                   "can reach that side");
     }
     for (std::size_t v = 0; v < spec.voids.size(); ++v)
         if (out.voids[v].removed == 0)

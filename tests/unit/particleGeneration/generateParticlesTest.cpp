@@ -335,6 +335,16 @@ TEST(GenerateParticles, particlesOutsideDomainAreRemovedAndCounted)
     // walls: 2 of the 3 layers fit below and beside; on +x nothing is inside
     EXPECT_EQ(g.bodies[1].particles + g.bodies[1].removedOutsideDomain, 21u * 16u * 13u - 15u * 10u * 10u);
     EXPECT_EQ(g.bodies[1].particles, 14u * 14u * 12u - 12u * 10u * 10u);
+    // the wall cut by the domain is warned about (the fluid block is not: it is counted)
+    std::size_t wallWarnings = 0;
+    for (const std::string& w : g.warnings)
+        if (w.find("lie outside the domain") != std::string::npos)
+        {
+            ++wallWarnings;
+            EXPECT_NE(w.find(std::to_string(g.bodies[1].removedOutsideDomain) + " of its particles"), std::string::npos)
+                << w;
+        }
+    EXPECT_EQ(wallWarnings, 1u);
 }
 
 TEST(GenerateParticles, inexactBlockSizeIsWarned)
