@@ -10,11 +10,13 @@ sph_add_gtest(regressionTests
     timeStepRefusalTest.cpp
     crackBranchingTest.cpp
     couplingTest.cpp
+    oscillatingPlateTest.cpp
   LIBS sphCaseIO sphDictionary
   LABELS regression
   TIMEOUT 400)
 target_compile_definitions(regressionTests PRIVATE
   SPH_BLOCKPARTICLES_EXE="$<TARGET_FILE:blockParticles>"
   SPH_SPHFSIFOAM_EXE="$<TARGET_FILE:sphFsiFoam>"
-  SPH_CRACKSAMPLE_EXE="$<TARGET_FILE:crackSample>")
-add_dependencies(regressionTests blockParticles sphFsiFoam crackSample)
+  SPH_CRACKSAMPLE_EXE="$<TARGET_FILE:crackSample>"
+  SPH_PROBEHISTORY_EXE="$<TARGET_FILE:probeHistory>")
+add_dependencies(regressionTests blockParticles sphFsiFoam crackSample probeHistory)
