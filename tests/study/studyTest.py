@@ -161,6 +161,23 @@ class StudyRuns(Scratch):
             with open(os.path.join(output, "tradeoff.png"), "rb") as f:
                 self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
 
+        # -report: the same runs tabulated against another cost, nothing run again
+        csv_before = open(os.path.join(output, "study.csv")).read()
+        rc, out, err = run_study(CASE, os.path.join(CASE, "system", "studyDict"), "-output", output, "-report",
+                                 "-cost", "steps")
+        self.assertEqual(rc, 0, out + err)
+        self.assertNotIn("dp0.02_hOverDp1.3 ", out)  # no run line
+        self.assertEqual(open(os.path.join(output, "study.csv")).read(), csv_before)
+        with open(os.path.join(output, "study.md")) as f:
+            md = f.read()
+        # both ran 20 steps: the finer one dominates
+        self.assertIn("Pareto front of |front.rms| against steps (no other run has both lower or equal, "
+                      "one lower): dp0.02_hOverDp1.3.", md)
+        rc, out, err = run_study(CASE, os.path.join(CASE, "system", "studyDict"), "-output",
+                                 os.path.join(self.dir, "none"), "-report")
+        self.assertEqual(rc, 1)
+        self.assertIn("-report: no ", err)
+
     def test_listChecksAndRunsNothing(self):
         path = self.study_dict('common { "system/controlDict/endTime" 0.002; }\n'
                                'runs { base { } }\n'
