@@ -99,6 +99,7 @@ public:
         return b;
     }
     std::size_t springCount() const { return partner_.size(); }
+    std::size_t slotCount() const { return offsets_.size() > 0 ? offsets_.size() - 1 : 0; }
     std::size_t solidCount() const { return count_; }
     const CellIndex* list() const { return list_.data(); }  // the solid particles, after afterSort
     bool fracture() const { return fracture_; }
@@ -116,8 +117,8 @@ public:
         for (auto* a : {&startStress_, &startStrain_}) a->resize(6 * count_);
         if (fracture_) startDisplacement_.resize(3 * count_);
         velocityGradient_.resize(9 * count_);
-        if (settings_.solid.hourglassAlpha > 0) deformationGradient_.resize(9 * n);
-        if (settings_.solid.momentum == SolidMomentumForm::conservative) correction_.resize(9 * n);
+        if (settings_.solid.hourglassAlpha > 0) deformationGradient_.resize(9 * slotCount());
+        if (settings_.solid.momentum == SolidMomentumForm::conservative) correction_.resize(9 * slotCount());
     }
 
     void saveStart(DeviceFields<Exec>& f)
@@ -140,12 +141,12 @@ public:
             HourglassControl{real(settings_.solid.hourglassAlpha)},
             f.template get<real>(fieldName::referencePosition),
             fracture_ ? f.template get<real>(fieldName::displacement) : nullptr,
-            solidPasses::TensorField{deformationGradient_.data(), f.count()}, f.count()};
+            perSlot(deformationGradient_, f), f.count()};
         if (hourglass.control.alpha > real(0))
             Exec::forEach(count_, solidPasses::SolidDeformationGradient{list_.data(), state(f), springs(f), table_,
                                                                         kernel, hourglass});
-        const solidPasses::TensorField correction{correction_.size() ? correction_.data() : nullptr, f.count()};
-        if (correction.c)
+        const solidPasses::SlotTensorField correction = perSlot(correction_, f);
+        if (correction.perSlot.c)
             Exec::forEach(count_, solidPasses::SolidCorrection{list_.data(), state(f), springs(f), kernel, correction});
         const solidPasses::SolidRates pass{
             list_.data(), state(f), springs(f), table_, kernel,
@@ -249,6 +250,12 @@ private:
         indexOfSlot_.resize(slots);
     }
 
+    // a per-slot tensor array (empty: a view with perSlot.c = nullptr)
+    solidPasses::SlotTensorField perSlot(DeviceArray<real, Exec>& a, DeviceFields<Exec>& f)
+    {
+        return {solidPasses::TensorField{a.size() ? a.data() : nullptr, slotCount()},
+                f.template get<std::int32_t>(fieldName::springSlot)};
+    }
     SpringNetworkView springs(DeviceFields<Exec>& f)
     {
         return {offsets_.data(), partner_.data(), f.template get<std::int32_t>(fieldName::springSlot),
@@ -288,7 +295,7 @@ private:
     DeviceArray<CellIndex, Exec> flag_, list_;
     std::size_t count_ = 0;
     DeviceArray<real, Exec> startStress_, startStrain_, startDisplacement_, velocityGradient_;
-    DeviceArray<real, Exec> deformationGradient_;  // particle-indexed, with hourglass control only
-    DeviceArray<real, Exec> correction_;           // B, particle-indexed, with the conservative momentum form only
+    DeviceArray<real, Exec> deformationGradient_;  // per slot, with hourglass control only
+    DeviceArray<real, Exec> correction_;           // B per slot, with the conservative momentum form only
 };
 }

@@ -87,6 +87,22 @@ struct TensorField
     }
 };
 
+// A full tensor per spring slot (a solid particle's place in the network,
+// its "springSlot" field), read and written through the particle's index:
+// it takes 36 bytes per solid particle, not per particle of the scene. A
+// particle without springs (slot -1) has none: it loads zero and stores
+// nothing.
+struct SlotTensorField
+{
+    TensorField perSlot;         // n = the network's slots
+    const std::int32_t* slot;    // per particle
+    SPH_HD Mat3 load(std::size_t i) const { return slot[i] < 0 ? Mat3() : perSlot.load(std::size_t(slot[i])); }
+    SPH_HD void store(std::size_t i, const Mat3& m) const
+    {
+        if (slot[i] >= 0) perSlot.store(std::size_t(slot[i]), m);
+    }
+};
+
 // The solid state every pass reads (particle-indexed).
 struct SolidStateView
 {
@@ -116,14 +132,14 @@ struct TractionLoad
     }
 };
 
-// The hourglass part of SolidRates: F_i of each solid particle (particle-indexed)
+// The hourglass part of SolidRates: F_i of each solid particle (per slot)
 // and the reference positions X.
 struct HourglassView
 {
     HourglassControl control;  // alpha = 0: off
     const real* X;             // reference positions, 3 n
     const real* u;             // displacements, 3 n (with fracture), or nullptr
-    TensorField F;             // deformation gradients, particle-indexed
+    SlotTensorField F;         // deformation gradients, per slot
     std::size_t n;
     SPH_HD Vec3 reference(std::size_t i) const { return Vec3(X[i], X[n + i], X[2 * n + i]); }
     // x_j - x_i; from X_ji + u_ji where the displacement is kept, which keeps
@@ -198,15 +214,15 @@ SPH_HD SPH_INLINE bool springCorrection(const SolidStateView& s, const Springs& 
     return true;
 }
 
-// With the conservative momentum form: B_i of every solid particle
-// (particle-indexed), for its partners' sums.
+// With the conservative momentum form: B_i of every solid particle (per
+// slot), for its partners' sums.
 struct SolidCorrection
 {
     const std::uint32_t* list;
     SolidStateView s;
     SpringNetworkView springs;
     WendlandC2 kernel;
-    TensorField B;
+    SlotTensorField B;
     SPH_HD void operator()(std::size_t k) const
     {
         const std::size_t i = list[k];
@@ -231,7 +247,7 @@ struct SolidRates
     real dp;
     real *ax, *ay, *az, *drho;              // particle-indexed rates
     TensorField velocityGradient;           // l_i, list-indexed
-    TensorField correction;                 // B_j, particle-indexed (SolidCorrection); c = nullptr:
+    SlotTensorField correction;             // B_j per slot (SolidCorrection); perSlot.c = nullptr:
                                             // the paper's form of eq. (22)
 
     SPH_HD void operator()(std::size_t k) const
@@ -244,7 +260,7 @@ struct SolidRates
         // B_i: stored by SolidCorrection with the conservative form (zero where
         // the correction is not valid), else computed here
         Mat3 B;
-        const bool valid = correction.c ? determinant(B = correction.load(i)) != real(0)
+        const bool valid = correction.perSlot.c ? determinant(B = correction.load(i)) != real(0)
                                         : springCorrection(s, springs, kernel, i, B);
         if (!valid)
         {
@@ -276,7 +292,7 @@ struct SolidRates
             const real Pa = artificialPressure.gamma > real(0)
                                 ? artificialPressure(pi, rhoi, pj, rhoj, kernel.value(r)) : real(0);  // eq. (15)
             const SymMat3 sigmaj = cauchyStress(s.S.load(j), pj);
-            if (correction.c)
+            if (correction.perSlot.c)
                 acc += solidMomentumTermConservative(mj, sigmai, rhoi, sigmaj, rhoj, piij, Pa, fWhat,
                                                      correctedGradient(correction.load(j), xij * kernel.gradientFactor(r)));
             else
