@@ -103,6 +103,9 @@ public:
     // the time of the current state (for time-dependent loads, e.g. the ramp of
     // traction zones); step() advances it by deltaT. 0 unless set.
     virtual void setTime(double t) = 0;
+    // with solid sub-cycling (SolidScheme::subCycling): the solid's sub-steps
+    // in each half of the next steps (solidSubSteps()); ignored otherwise
+    virtual void setSolidSubSteps(int perHalfStep) = 0;
     // the first unhealthy particle of the current state, if any (after a step
     // this is the result of the step's check: no extra device work)
     virtual std::optional<ParticleFault> fault() = 0;

@@ -9,7 +9,9 @@
 //     every other field),
 //   - the work arrays of one step, sized for the solid particles.
 // Per step (SphEngine::step): afterSort, saveStart, rates (twice), advance
-// (after each AdvanceHalfStep) and finishStep (fracture, pressure).
+// (after each AdvanceHalfStep) and finishStep (fracture, pressure); with
+// sub-cycling saveStart, rates, advance and breakSprings per sub-step
+// (SphEngine::subCycleSolid) and updatePressure at the end.
 #pragma once
 #include "fracture/breakSprings.H"
 #include "fracture/pseudoSpringNetwork.H"
@@ -172,16 +174,24 @@ public:
     // from the next step on) and the pressure field follows the density
     void finishStep(DeviceFields<Exec>& f)
     {
-        if (fracture_)
-        {
-            const std::size_t n = f.count();
-            const BreakSprings update{n, f.template get<real>(fieldName::referencePosition),
-                                      f.template get<real>(fieldName::displacement), springs(f),
-                                      f.template get<std::int32_t>(fieldName::brokenSpringMask),
-                                      f.template get<real>(fieldName::damage), SpringFailure{0}};
-            Exec::forEach(count_, solidDetail::BreakSpringsOverList{
-                                      list_.data(), f.template get<std::int32_t>(fieldName::material), table_, update});
-        }
+        breakSprings(f);
+        updatePressure(f);
+    }
+
+    // with fracture: springs whose strain reached the failure strain break
+    void breakSprings(DeviceFields<Exec>& f)
+    {
+        if (!fracture_) return;
+        const BreakSprings update{f.count(), f.template get<real>(fieldName::referencePosition),
+                                  f.template get<real>(fieldName::displacement), springs(f),
+                                  f.template get<std::int32_t>(fieldName::brokenSpringMask),
+                                  f.template get<real>(fieldName::damage), SpringFailure{0}};
+        Exec::forEach(count_, solidDetail::BreakSpringsOverList{
+                                  list_.data(), f.template get<std::int32_t>(fieldName::material), table_, update});
+    }
+
+    void updatePressure(DeviceFields<Exec>& f)
+    {
         Exec::forEach(count_, solidPasses::SolidEos{list_.data(), f.template get<real>(fieldName::density),
                                                     f.template get<std::int32_t>(fieldName::material), table_,
                                                     f.template get<real>(fieldName::pressure)});

@@ -280,15 +280,34 @@ void printRemoved(const RemovedParticles& now, std::size_t total)
 // and solidPasses.H physics); +infinity where a phase or cause is absent. The
 // acoustic limit takes the fastest wave: the fluid's c0 or a solid's
 // longitudinal wave speed sqrt((K + 4 mu/3) / rho0).
+// With solid sub-cycling (only allowed with water) the acoustic limit is the
+// water's, and at most the solid's times 2 maxSubSteps (solidSubSteps()).
 TimeStepLimitsT<double> stepLimits(const SolverSettings& s, double maxSpeed)
 {
     const double inf = std::numeric_limits<double>::infinity();
     const bool fluid = s.fluidModel == FluidModel::weaklyCompressible && s.fluidMaterial >= 0;
     const double solidWave = s.maxSolidWaveSpeed();
     if (!fluid && solidWave == 0) return {inf, inf, inf};
-    const double c = std::max(fluid ? s.fluid().c0 : 0.0, solidWave);
+    const bool subCycled = s.solid.subCycling && solidWave > 0;
+    const double c = subCycled ? s.fluid().c0 : std::max(fluid ? s.fluid().c0 : 0.0, solidWave);
     const double mu = fluid && s.viscous ? s.fluid().mu : 0.0;
-    return TimeStepLimitsT<double>::compute(s.h(), c, maxSpeed, mu, fluid ? s.fluid().rho0 : 1.0, norm(s.gravity));
+    auto l = TimeStepLimitsT<double>::compute(s.h(), c, maxSpeed, mu, fluid ? s.fluid().rho0 : 1.0, norm(s.gravity));
+    if (subCycled)
+        l.acoustic = std::min(l.acoustic, 2.0 * s.solid.maxSubSteps * TimeStepLimitsT<double>::acousticCoefficient *
+                                              s.h() / (solidWave + maxSpeed));
+    return l;
+}
+
+// Solid sub-cycling: the sub-steps per half step of deltaT, each within the
+// solid's acoustic limit C h / (c_L + |v|max), C = maxCo when the step
+// adjusts, 0.25 otherwise (the limits of stepLimits()); 1 without sub-cycling.
+int solidSubSteps(const TimeControl& tc, const SolverSettings& s, double deltaT, double maxSpeed)
+{
+    const double solidWave = s.maxSolidWaveSpeed();
+    if (!s.solid.subCycling || solidWave == 0) return 1;
+    const double C = tc.adjustTimeStep ? tc.maxCo : TimeStepLimitsT<double>::acousticCoefficient;
+    const double limit = C * s.h() / (solidWave + maxSpeed);
+    return std::max(1, int(std::ceil(0.5 * deltaT / limit * (1 - 1e-9))));
 }
 
 // A fixed deltaT above a limit is refused before the first step.
@@ -298,7 +317,9 @@ void checkFixedDeltaT(const TimeControl& tc, const SolverSettings& s, double max
     using L = TimeStepLimitsT<double>;
     struct Named { const char* name; double limit, coefficient; const char* formula; };
     const Named all[3] = {
-        {"acoustic", l.acoustic, L::acousticCoefficient, "C h / (c + |v|max), c: c0 or the solid's wave speed"},
+        {"acoustic", l.acoustic, L::acousticCoefficient,
+         s.solid.subCycling ? "C h / (c0 + |v|max), at most 2 maxSubSteps C h / (c_L + |v|max) with solid sub-cycling"
+                            : "C h / (c + |v|max), c: c0 or the solid's wave speed"},
         {"viscous", l.viscous, L::viscousCoefficient, "C rho0 h^2 / mu"},
         {"body-force", l.bodyForce, L::bodyForceCoefficient, "C sqrt(h / |g|)"}};
     for (const Named& n : all)
@@ -393,11 +414,16 @@ void runSolver(const SolverOptions& options)
     if (!tc.adjustTimeStep) checkFixedDeltaT(tc, settings, engine->maxSpeed());
     {
         const auto l = stepLimits(settings, engine->maxSpeed());
-        std::printf("Time step limits: acoustic %.4g s, viscous %.4g s, body force %.4g s; deltaT %g%s\n\n",
+        std::printf("Time step limits: acoustic %.4g s, viscous %.4g s, body force %.4g s; deltaT %g%s\n",
                     l.acoustic, l.viscous, l.bodyForce, dt, tc.adjustTimeStep ? " (adjustable)" : " (fixed)");
+        if (settings.solid.subCycling)
+            std::printf("Solid sub-cycling: %d solid steps per half step (at most %d)\n",
+                        solidSubSteps(tc, settings, dt, engine->maxSpeed()), settings.solid.maxSubSteps);
+        std::printf("\n");
     }
     if (options.benchmarkSteps > 0)
     {
+        engine->setSolidSubSteps(solidSubSteps(tc, settings, dt, engine->maxSpeed()));
         runBenchmark(*engine, dt, options.benchmarkSteps);
         return;
     }
@@ -437,6 +463,7 @@ void runSolver(const SolverOptions& options)
             dt = std::min(dt, tc.endTime - t);
         }
         engine->setTime(t);
+        engine->setSolidSubSteps(solidSubSteps(tc, settings, dt, engine->maxSpeed()));
         engine->step(dt);
         ++index;
         t = fixedStep ? anchor.time + double(index - anchor.index) * dt : t + dt;

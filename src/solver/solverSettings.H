@@ -46,6 +46,12 @@ struct SolidScheme
     double springRadius = 1.8;        // pseudo-spring radius / dp (fracture/pseudoSpringNetwork.H)
     double hourglassAlpha = 0.05;     // hourglass control, not in the paper (solid/hourglassControl.H); 0: off
     SolidMomentumForm momentum = SolidMomentumForm::paper;
+    // solid { subCycling { type heldFluidForce; maxSubSteps N; } } (not in the
+    // paper; SphEngine::subCycleSolid): with water, the step follows the
+    // water's limits and the solid takes sub-steps of its own limit inside each
+    // half step, the water's force held; maxSubSteps bounds them per half step
+    bool subCycling = false;
+    int maxSubSteps = 64;
 };
 
 struct SolverSettings

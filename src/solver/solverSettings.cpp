@@ -74,7 +74,8 @@ void readSolidScheme(const Dictionary& schemes, SolidScheme& s)
 {
     if (!schemes.found("solid")) return;
     const Dictionary& d = schemes.subDict("solid");
-    d.checkKeywords({"type", "artificialViscosity", "artificialPressure", "hourglassControl", "springRadius", "momentum"});
+    d.checkKeywords({"type", "artificialViscosity", "artificialPressure", "hourglassControl", "springRadius", "momentum",
+                     "subCycling"});
     d.getChoice("type", {"pseudoSpring"});
     readCoefficients(d, "artificialViscosity", "monaghan", {{"beta1", &s.beta1, inf}, {"beta2", &s.beta2, inf}});
     readCoefficients(d, "artificialPressure", "monaghan", {{"gamma", &s.gamma, inf}});
@@ -86,6 +87,15 @@ void readSolidScheme(const Dictionary& schemes, SolidScheme& s)
         m.checkKeywords({"type"});
         s.momentum = m.getChoice("type", {"paper", "conservative"}) == "paper" ? SolidMomentumForm::paper
                                                                               : SolidMomentumForm::conservative;
+    }
+    if (d.found("subCycling"))
+    {
+        const Dictionary& c = d.subDict("subCycling");
+        c.checkKeywords({"type", "maxSubSteps"});
+        s.subCycling = c.getChoice("type", {"none", "heldFluidForce"}) == "heldFluidForce";
+        const long k = c.getIntOr("maxSubSteps", s.maxSubSteps);
+        if (k < 1 || k > 100000) c.fail("maxSubSteps", "maxSubSteps must be in [1, 100000]");
+        s.maxSubSteps = int(k);
     }
     s.springRadius = d.getScalarOr("springRadius", s.springRadius);
     if (!(s.springRadius >= 1 && s.springRadius < 2.5))
@@ -125,7 +135,7 @@ SolverSettings readSolverSettings(const std::string& caseDir)
 
     const Dictionary schemes = Dictionary::readFile(caseDir + "/system/sphSchemes");
     schemes.checkKeywords({"kernel", "hOverDp", "fluid", "densityDiffusion", "viscosity", "artificialViscosity",
-                           "timeIntegration", "wall", "solid", "neighbourSearch"});
+                           "solid", "neighbourSearch"});
     schemes.getChoiceOr("kernel", {"wendlandC2"}, "wendlandC2");
     s.hOverDp = schemes.getScalarOr("hOverDp", 1.3);
     if (!(s.hOverDp >= 0.5 && s.hOverDp <= 4)) schemes.fail("hOverDp", "hOverDp must be in [0.5, 4]");
@@ -221,6 +231,10 @@ SolverSettings readSolverSettings(const std::string& caseDir)
         s.materials.push_back(fm);
     }
     if (s.viscous && s.fluidMaterial >= 0 && s.fluid().mu == 0) s.viscous = false;
+    if (s.solid.subCycling && !(s.fluidModel == FluidModel::weaklyCompressible && s.fluidMaterial >= 0))
+        schemes.subDict("solid").subDict("subCycling").fail(
+            "type", "heldFluidForce sub-cycles the solid inside the steps of the water: it needs a fluid material "
+                    "and fluid { type weaklyCompressible; } (use 'type none' otherwise)");
     return s;
 }
 }

@@ -228,10 +228,11 @@ public:
                noSlipVelocity_.bytes() + cellHasFluid_.bytes() + flags_.bytes() + nearBoundary_.bytes() +
                fluidList_.bytes() + nearBoundaryList_.bytes() + keep_.bytes() +
                structurePressure_.bytes() + structureDensity_.bytes() + structureMass_.bytes() +
-               (solid_ ? solid_->bytes() : 0);
+               fluidForceAtN_.bytes() + (solid_ ? solid_->bytes() : 0);
     }
 
     void setTime(double t) override { time_ = t; }
+    void setSolidSubSteps(int perHalfStep) override { solidSubSteps_ = std::max(1, perHalfStep); }
 
     void step(double deltaT) override
     {
@@ -250,14 +251,25 @@ public:
         const RateView r = rates();
         if (weaklyCompressible()) selectParticles(m, r);
         const FluidPredictorCorrector scheme{real(deltaT)};
+        const bool subCycled = subCycling();
         timed("integration", [&] {
             Exec::forEach(n, SaveStart{m, s});
-            if (solid_) solid_->saveStart(fields_);
+            if (solid_ && !subCycled) solid_->saveStart(fields_);
         });
         for (const bool corrector : {false, true})
         {
             // rates at n (predictor) and at n+1/2 (corrector), Algorithm 1 steps 3-5
-            evaluateRates(m, r, corrector ? time_ + 0.5 * deltaT : time_);
+            const double t = corrector ? time_ + 0.5 * deltaT : time_;
+            evaluateRates(m, r, t, !subCycled);
+            if (subCycled)
+            {
+                timed("integration", [&] {
+                    const fluidPasses::OverList<AdvanceHalfStep> fluid{fluidList_.data(), {m, s, r, scheme, corrector}};
+                    Exec::forEach(fluidCount_, fluid);
+                });
+                timed("solidSubSteps", [&] { subCycleSolid(m, s, r, t, 0.5 * deltaT, corrector); });
+                continue;
+            }
             timed("integration", [&] {
                 Exec::forEach(n, AdvanceHalfStep{m, s, r, scheme, corrector});
                 if (solid_) solid_->advance(fields_, startVelocity(s), r.ax, r.ay, r.az, deltaT, corrector);
@@ -273,7 +285,8 @@ public:
                 Exec::forEach(n, fluidPasses::FluidEos{sv, TaitEos(real(water.rho0), real(water.c0))});
             });
         }
-        if (solid_) timed("fracture", [&] { solid_->finishStep(fields_); });
+        if (solid_ && subCycled) solid_->updatePressure(fields_);
+        else if (solid_) timed("fracture", [&] { solid_->finishStep(fields_); });
         time_ += deltaT;
         checked_ = false;
         timed("healthCheck", [&] { checkHealth(); });
@@ -454,16 +467,17 @@ private:
     // rates of the current (start or predicted) state at time t. Without the
     // weakly compressible fluid: free fall, then the solid's rates overwrite
     // those of solid particles. With it: the solid's rates first (solid
-    // particles only), then the fluid's (fluid particles only), which in a
-    // coupled scene add the water's force to the structure (eq. 24).
-    void evaluateRates(const engineDetail::MotionView& m, const engineDetail::RateView& r, double t)
+    // particles only; not when sub-cycled, whose sub-steps evaluate their
+    // own), then the fluid's (fluid particles only), which in a coupled scene
+    // add the water's force to the structure (eq. 24).
+    void evaluateRates(const engineDetail::MotionView& m, const engineDetail::RateView& r, double t, bool solidRates)
     {
         const Vec3T<double>& g = settings_.gravity;
         if (!weaklyCompressible())
             timed("rates", [&] {
                 Exec::forEach(fields_.count(), engineDetail::GravityRates{m.kind, r, real(g.x), real(g.y), real(g.z)});
             });
-        if (solid_) timed("solidRates", [&] { solid_->rates(fields_, r.ax, r.ay, r.az, r.drho, t); });
+        if (solid_ && solidRates) timed("solidRates", [&] { solid_->rates(fields_, r.ax, r.ay, r.az, r.drho, t); });
         if (weaklyCompressible())
             switch (settings_.densityDiffusion)
             {
@@ -532,11 +546,61 @@ private:
                 const std::size_t n = fields_.count();
                 const StructureLoads<ArtificialVisc> pass{
                     s, kernel, typename StructureLoads<ArtificialVisc>::Pair{momentum.artificialViscosity},
-                    solid_->list(), nearBoundary_.data(), fields_.template get<std::int32_t>(fieldName::tag),
-                    r.ax, r.ay, r.az, fields_.template get<real>(fieldName::fluidForce),
-                    fields_.template get<real>(fieldName::structureAcceleration), n};
+                    solid_->list(), nearBoundary_.data(), structureForce(r),
+                    fields_.template get<real>(fieldName::fluidForce)};
                 Exec::forEach(solid_->solidCount(), pass);
             });
+    }
+
+    fluidPasses::ApplyStructureForce structureForce(const engineDetail::RateView& r)
+    {
+        return {fields_.template get<std::int32_t>(fieldName::tag), r.ax, r.ay, r.az,
+                fields_.template get<real>(fieldName::structureAcceleration), fields_.count()};
+    }
+
+    bool subCycling() const { return solid_ && settings_.solid.subCycling && weaklyCompressible(); }
+
+    // Solid sub-cycling (sphSchemes solid { subCycling { type heldFluidForce; } },
+    // not in the paper): the solid particles cover the half step [t0, t0 +
+    // span] of the water with solidSubSteps_ steps of Algorithm 1 of their own,
+    // each with its own start state, rates and fracture update, the water's
+    // force held (HeldFluidForce: f^n in the first half, 2 f^{n+1/2} - f^n in
+    // the second). The water sees the structure at n + 1/2 in the corrector as
+    // in the single-step scheme; the last sub-step's acceleration is the
+    // structure acceleration of its next eq. (9).
+    void subCycleSolid(const engineDetail::MotionView& m, const engineDetail::StartView& s,
+                       const engineDetail::RateView& r, double t0, double span, bool secondHalf)
+    {
+        using namespace engineDetail;
+        using fluidPasses::OverList;
+        const std::size_t count = solid_->solidCount();
+        const CellIndex* list = solid_->list();
+        const std::size_t n = fields_.count();
+        if (coupled_ && !secondHalf)
+        {
+            fluidForceAtN_.resize(3 * count);
+            Exec::forEach(count, fluidPasses::SaveFluidForce{list, fields_.template get<real>(fieldName::fluidForce),
+                                                             fluidForceAtN_.data(), n, count});
+        }
+        const double hs = span / solidSubSteps_;
+        const FluidPredictorCorrector scheme{real(hs)};
+        for (int j = 0; j < solidSubSteps_; ++j)
+        {
+            Exec::forEach(count, OverList<SaveStart>{list, {m, s}});
+            solid_->saveStart(fields_);
+            for (const bool corrector : {false, true})
+            {
+                solid_->rates(fields_, r.ax, r.ay, r.az, r.drho, t0 + (j + (corrector ? 0.5 : 0.0)) * hs);
+                if (coupled_)
+                    Exec::forEach(count, fluidPasses::HeldFluidForce{
+                                             list, fields_.template get<real>(fieldName::mass),
+                                             fields_.template get<real>(fieldName::fluidForce),
+                                             secondHalf ? fluidForceAtN_.data() : nullptr, structureForce(r), count});
+                Exec::forEach(count, OverList<AdvanceHalfStep>{list, {m, s, r, scheme, corrector}});
+                solid_->advance(fields_, startVelocity(s), r.ax, r.ay, r.az, hs, corrector);
+            }
+            solid_->breakSprings(fields_);
+        }
     }
 
     template <class F> void timed(const char* stage, F&& f)
@@ -571,6 +635,8 @@ private:
     bool timing_ = false;
     StageTimings timings_;
     std::optional<SolidModel<Exec>> solid_;  // only with solid particles
+    int solidSubSteps_ = 1;                  // per half step, when sub-cycled
+    DeviceArray<real, Exec> fluidForceAtN_;  // f^n in solid-list order, when sub-cycled
     double time_ = 0;                        // of the current state (traction ramp)
 };
 }

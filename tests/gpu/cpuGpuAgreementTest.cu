@@ -80,12 +80,15 @@ struct Agreement
 };
 
 // both backends from the same initial state, `steps` steps of deltaT
-Agreement advanceBoth(const SolverSettings& settings, const ParticleFields& initial, int steps, double deltaT)
+Agreement advanceBoth(const SolverSettings& settings, const ParticleFields& initial, int steps, double deltaT,
+                      int solidSubSteps = 1)
 {
     TimeControl tc;
     tc.deltaT = deltaT;
     auto cpu = makeHostEngine(settings, initial);
     auto gpu = makeCudaEngine(settings, initial);
+    cpu->setSolidSubSteps(solidSubSteps);
+    gpu->setSolidSubSteps(solidSubSteps);
     for (int k = 0; k < steps; ++k)
     {
         cpu->setTime(k * tc.deltaT);
@@ -161,6 +164,23 @@ TEST(Gpu, CoupledWaterAndStructureCpuAndGpuAgree)
     s.solid = SolidScheme{};
     const double dt = 0.25 * s.h() / std::max(c0, s.maxSolidWaveSpeed());
     const Agreement r = advanceBoth(s, waterAndStructure(), 100, dt);
+    expectSameMotion(r, 1e-3, 1e-2);
+    EXPECT_LT(r.d.density / r.rho0, 1e-4);
+}
+
+// The same with solid sub-cycling (SphEngine::subCycleSolid): a structure 10
+// times faster than the water's sound (c_L = 200 m/s), the water's step and 5
+// solid sub-steps per half step, 60 steps through the impact
+TEST(Gpu, SubCycledStructureCpuAndGpuAgree)
+{
+    using namespace sph::test::coupling;
+    SolverSettings s = coupledSettings();
+    s.materials[1] = sph::test::solidMaterial(200.0 * 200.0 * rhoStructure, 0.0, rhoStructure);
+    s.solid = SolidScheme{};
+    s.solid.momentum = SolidMomentumForm::conservative;
+    s.solid.subCycling = true;
+    const double dt = 0.25 * s.h() / (c0 + approach);
+    const Agreement r = advanceBoth(s, waterAndStructure(), 60, dt, 5);
     expectSameMotion(r, 1e-3, 1e-2);
     EXPECT_LT(r.d.density / r.rho0, 1e-4);
 }

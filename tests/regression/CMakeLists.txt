@@ -11,6 +11,7 @@ sph_add_gtest(regressionTests
     crackBranchingTest.cpp
     couplingTest.cpp
     oscillatingPlateTest.cpp
+    rubberGateTest.cpp
   LIBS sphCaseIO sphDictionary
   LABELS regression
   TIMEOUT 400)

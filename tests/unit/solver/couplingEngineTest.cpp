@@ -13,32 +13,6 @@ using namespace sph;
 using namespace sph::test;
 using namespace sph::test::coupling;
 
-namespace
-{
-struct Split
-{
-    Momenta water, structure;
-    Vec3T<double> fluidForce;  // sum of the structure's fluidForce field
-};
-
-Split split(const ParticleFields& f)
-{
-    Split r;
-    const std::int8_t* kind = f.get<std::int8_t>(fieldName::kind);
-    for (std::size_t i = 0; i < f.count(); ++i)
-    {
-        const double m = f.get<real>(fieldName::mass)[i];
-        const Vec3T<double> v = vectorAt(f, fieldName::velocity, i);
-        Momenta& target = kind[i] == std::int8_t(ParticleKind::fluid) ? r.water : r.structure;
-        target.mass += m;
-        target.linear += v * m;
-        target.momentumScale += m * norm(v);
-        if (kind[i] == std::int8_t(ParticleKind::solid) && f.has(fieldName::fluidForce))
-            r.fluidForce += vectorAt(f, fieldName::fluidForce, i);
-    }
-    return r;
-}
-}
 
 // Momentum exchanged between the water and the structure sums to zero: after
 // 40 steps the structure has taken a good part of the water's momentum, and the
@@ -47,11 +21,11 @@ TEST(CouplingEngine, MomentumExchangedBetweenWaterAndStructureSumsToZero)
 {
     const SolverSettings s = coupledSettings();
     const ParticleFields f = waterAndStructure();
-    const Split before = split(f);
+    const PhaseSplit before = splitByPhase(f);
     const double dt = 0.25 * s.h() / c0;
     auto engine = runSteps(s, f, dt, 40);
     ASSERT_FALSE(engine->fault());
-    const Split after = split(downloadById(*engine));
+    const PhaseSplit after = splitByPhase(downloadById(*engine));
     const Vec3T<double> total0 = before.water.linear + before.structure.linear;
     const Vec3T<double> total = after.water.linear + after.structure.linear;
     const double scale = before.water.momentumScale;
@@ -74,9 +48,9 @@ TEST(CouplingEngine, FluidForceFieldIsTheForceOnTheStructure)
     const double dt = 0.25 * s.h() / c0;
     auto engine = runSteps(s, waterAndStructure(), dt, 3);
     ASSERT_FALSE(engine->fault());
-    const Split a = split(downloadById(*engine));
+    const PhaseSplit a = splitByPhase(downloadById(*engine));
     engine->step(dt);
-    const Split b = split(downloadById(*engine));
+    const PhaseSplit b = splitByPhase(downloadById(*engine));
     const Vec3T<double> rate = (b.structure.linear - a.structure.linear) * (1 / dt);
     std::printf("d(sum m v)/dt of the structure %.5g N, fluidForce of the corrector %.5g N\n", rate.x,
                 b.fluidForce.x);

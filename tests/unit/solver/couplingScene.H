@@ -62,4 +62,34 @@ inline SolverSettings coupledSettings()
     s.solid.hourglassAlpha = 0;
     return s;
 }
+
+// momenta of the water and of the structure, the sum of the structure's
+// fluidForce field and its largest |S|
+struct PhaseSplit
+{
+    Momenta water, structure;
+    Vec3T<double> fluidForce;
+    double maxStress = 0;
+};
+
+inline PhaseSplit splitByPhase(const ParticleFields& f)
+{
+    PhaseSplit r;
+    const std::int8_t* kind = f.get<std::int8_t>(fieldName::kind);
+    for (std::size_t i = 0; i < f.count(); ++i)
+    {
+        const double m = f.get<real>(fieldName::mass)[i];
+        const Vec3T<double> v = vectorAt(f, fieldName::velocity, i);
+        const bool solid = kind[i] == std::int8_t(ParticleKind::solid);
+        Momenta& target = solid ? r.structure : r.water;
+        target.mass += m;
+        target.linear += v * m;
+        target.momentumScale += m * norm(v);
+        if (!solid) continue;
+        if (f.has(fieldName::fluidForce)) r.fluidForce += vectorAt(f, fieldName::fluidForce, i);
+        if (f.has(fieldName::deviatoricStress))
+            r.maxStress = std::max(r.maxStress, frobenius(tensorAt(f, fieldName::deviatoricStress, i)));
+    }
+    return r;
+}
 }

@@ -1,4 +1,4 @@
-// readSolverSettings: the solid scheme's momentum form of system/sphSchemes.
+// readSolverSettings: the solid scheme's momentum form and sub-cycling of system/sphSchemes.
 #include "../caseIO/scratchDirectory.H"
 #include "solver/solverSettings.H"
 #include "sphCore/fatalError.H"
@@ -17,14 +17,53 @@ void write(const std::string& path, const std::string& text)
     std::ofstream(path) << text;
 }
 
-// a minimal case: one solid material, the given sphSchemes text
-void writeCase(const ScratchDirectory& dir, const std::string& schemes)
+// a minimal case: one solid material (and water with withWater), the given sphSchemes text
+void writeCase(const ScratchDirectory& dir, const std::string& schemes, bool withWater = false)
 {
     write(dir / "system/blockParticlesDict", "dp 0.01; domain { min (0 0 0); max (1 1 1); }\n");
     write(dir / "constant/physicalProperties",
-          "gravity (0 0 0); materials { steel { type solid; rho 1000; E 1e6; nu 0.3; } }\n");
+          std::string("gravity (0 0 0); materials { steel { type solid; rho 1000; E 1e6; nu 0.3; } ") +
+              (withWater ? "water { type fluid; rho 1000; c0 20; } " : "") + "}\n");
     write(dir / "system/sphSchemes", schemes);
 }
+
+// the message of the FatalError readSolverSettings throws for the case (empty: none)
+std::string errorOf(const ScratchDirectory& dir)
+{
+    try
+    {
+        readSolverSettings(dir.str());
+    }
+    catch (const FatalError& e)
+    {
+        return e.what();
+    }
+    return "";
+}
+}
+
+TEST(SolverSettings, solidSubCyclingIsOffByDefaultAndNeedsWater)
+{
+    ScratchDirectory dir("settingsSubCycling");
+    writeCase(dir, "hOverDp 1.3;\n", true);
+    EXPECT_FALSE(readSolverSettings(dir.str()).solid.subCycling);
+    writeCase(dir, "solid { type pseudoSpring; subCycling { type heldFluidForce; maxSubSteps 8; } }\n", true);
+    const SolverSettings s = readSolverSettings(dir.str());
+    EXPECT_TRUE(s.solid.subCycling);
+    EXPECT_EQ(s.solid.maxSubSteps, 8);
+    // an unknown type lists the valid ones
+    writeCase(dir, "solid { type pseudoSpring; subCycling { type held; } }\n", true);
+    std::string what = errorOf(dir);
+    EXPECT_NE(what.find("heldFluidForce"), std::string::npos) << what;
+    EXPECT_NE(what.find("none"), std::string::npos) << what;
+    writeCase(dir, "solid { type pseudoSpring; subCycling { type heldFluidForce; maxSubSteps 0; } }\n", true);
+    what = errorOf(dir);
+    EXPECT_NE(what.find("maxSubSteps"), std::string::npos) << what;
+    EXPECT_NE(what.find("sphSchemes"), std::string::npos) << what;
+    // without water there is nothing to sub-cycle inside
+    writeCase(dir, "solid { type pseudoSpring; subCycling { type heldFluidForce; } }\n", false);
+    what = errorOf(dir);
+    EXPECT_NE(what.find("needs a fluid material"), std::string::npos) << what;
 }
 
 TEST(SolverSettings, solidMomentumFormIsThePapersByDefaultAndSelectable)
