@@ -417,8 +417,10 @@ void runSolver(const SolverOptions& options)
         std::printf("Time step limits: acoustic %.4g s, viscous %.4g s, body force %.4g s; deltaT %g%s\n",
                     l.acoustic, l.viscous, l.bodyForce, dt, tc.adjustTimeStep ? " (adjustable)" : " (fixed)");
         if (settings.solid.subCycling)
-            std::printf("Solid sub-cycling: %d solid steps per half step (at most %d)\n",
-                        solidSubSteps(tc, settings, dt, engine->maxSpeed()), settings.solid.maxSubSteps);
+            std::printf("Solid sub-cycling: %d solid steps in each half of this step, at most %d (the solid's "
+                        "own limit, C h / (c_L + |v|max) with C = %g)\n",
+                        solidSubSteps(tc, settings, dt, engine->maxSpeed()), settings.solid.maxSubSteps,
+                        tc.adjustTimeStep ? tc.maxCo : TimeStepLimitsT<double>::acousticCoefficient);
         std::printf("\n");
     }
     if (options.benchmarkSteps > 0)
