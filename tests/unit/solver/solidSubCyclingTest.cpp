@@ -7,7 +7,8 @@
 //   - with a structure 10 times faster than the water's sound (c_L = 200 m/s,
 //     c0 = 20 m/s) the sub-cycled run at the water's step follows the
 //     single-step run at the structure's step, and without enough sub-steps
-//     it blows up.
+//     it blows up;
+//   - with a failure strain the impact breaks about as many springs either way.
 #include "couplingScene.H"
 #include <gtest/gtest.h>
 #include <cmath>
@@ -29,6 +30,15 @@ SolverSettings stiffStructure(bool subCycled)
     s.solid.momentum = SolidMomentumForm::conservative;
     s.solid.subCycling = subCycled;
     return s;
+}
+
+// broken springs of the structure (bits of brokenSpringMask)
+long brokenSprings(const ParticleFields& f)
+{
+    long n = 0;
+    for (std::size_t i = 0; i < f.count(); ++i)
+        n += __builtin_popcount(std::uint32_t(f.get<std::int32_t>(fieldName::brokenSpringMask)[i]));
+    return n;
 }
 
 std::unique_ptr<ParticleEngine> run(const SolverSettings& s, double dt, int steps, int subSteps)
@@ -89,4 +99,28 @@ TEST(SolidSubCycling, FollowsTheSingleStepSchemeAndNeedsItsSubSteps)
     EXPECT_NEAR(b.maxStress, a.maxStress, 0.1 * a.maxStress);
     auto tooFew = run(sub, dtWater, steps, 1);
     EXPECT_TRUE(tooFew->fault().has_value()) << "one sub-step at 5 times the solid's limit stayed stable";
+}
+
+// Fracture inside the sub-steps (SolidModel::breakSprings after each): with
+// a failure strain of 1e-5 (the peak strain of the impact is about 1.5e-5)
+// the single step breaks 1380 spring ends, the same at half its step 1548,
+// the sub-cycled run 1338 (FP32, 2026-12-15): the two schemes agree within
+// the single step's own dependence on its step; the bound is 15 %. Nearer
+// the threshold the count is chaotic (failure strain 1.5e-5: 1238 at the
+// solid's step, 0 at half of it).
+TEST(SolidSubCycling, BreaksAboutAsManySpringsAsTheSingleStepScheme)
+{
+    SolverSettings single = stiffStructure(false), sub = stiffStructure(true);
+    for (SolverSettings* s : {&single, &sub}) s->materials[1].failureStrain = 1e-5;
+    const double dtWater = 0.25 * single.h() / (c0 + approach);
+    const double dtSolid = 0.25 * single.h() / (speed + approach);
+    const int ratio = int(std::ceil(dtWater / dtSolid)), steps = 40;
+    auto reference = run(single, dtWater / ratio, steps * ratio, 1);
+    auto subCycled = run(sub, dtWater, steps, int(std::ceil(0.5 * dtWater / dtSolid)));
+    ASSERT_FALSE(reference->fault());
+    ASSERT_FALSE(subCycled->fault());
+    const long a = brokenSprings(downloadById(*reference)), b = brokenSprings(downloadById(*subCycled));
+    std::printf("broken springs: single step %ld, sub-cycled %ld\n", a, b);
+    EXPECT_GT(a, 20);
+    EXPECT_NEAR(double(b), double(a), 0.15 * double(a));
 }
