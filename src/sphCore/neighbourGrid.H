@@ -26,6 +26,7 @@
 #include "vec3.H"
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 
 namespace sph
@@ -90,6 +91,13 @@ namespace gridDetail
 struct Bounds
 {
     real lo[3], hi[3];
+    // the identity of MergeBounds (made on the host: it reads no particle,
+    // whose positions may live in device memory)
+    static Bounds empty()
+    {
+        const real big = std::numeric_limits<real>::max();
+        return {{big, big, big}, {-big, -big, -big}};
+    }
 };
 
 struct PositionBounds
@@ -208,8 +216,7 @@ private:
         if (n > 0)
         {
             const gridDetail::Bounds b = Exec::transformReduce(n, gridDetail::PositionBounds{x, y, z},
-                                                               gridDetail::PositionBounds{x, y, z}(0),
-                                                               gridDetail::MergeBounds{});
+                                                               gridDetail::Bounds::empty(), gridDetail::MergeBounds{});
             for (int k = 0; k < 3; ++k)
             {
                 const auto cellOf = [&](real v) {
