@@ -276,6 +276,19 @@ void printRemoved(const RemovedParticles& now, std::size_t total)
     std::fflush(stdout);
 }
 
+// The solid's acoustic limit C h / (c_L + |v|max) (c_L: the fastest solid
+// material's longitudinal wave speed), the step of one solid sub-step.
+double solidAcousticLimit(const SolverSettings& s, double maxSpeed, double C)
+{
+    return C * s.h() / (s.maxSolidWaveSpeed() + maxSpeed);
+}
+
+// The acoustic coefficient C of the run: maxCo when the step adjusts, 0.25 otherwise.
+double acousticCourant(const TimeControl& tc)
+{
+    return tc.adjustTimeStep ? tc.maxCo : TimeStepLimitsT<double>::acousticCoefficient;
+}
+
 // Stability limits of the scene at the current largest speed (fluidRates.H
 // and solidPasses.H physics); +infinity where a phase or cause is absent. The
 // acoustic limit takes the fastest wave: the fluid's c0 or a solid's
@@ -293,8 +306,8 @@ TimeStepLimitsT<double> stepLimits(const SolverSettings& s, double maxSpeed)
     const double mu = fluid && s.viscous ? s.fluid().mu : 0.0;
     auto l = TimeStepLimitsT<double>::compute(s.h(), c, maxSpeed, mu, fluid ? s.fluid().rho0 : 1.0, norm(s.gravity));
     if (subCycled)
-        l.acoustic = std::min(l.acoustic, 2.0 * s.solid.maxSubSteps * TimeStepLimitsT<double>::acousticCoefficient *
-                                              s.h() / (solidWave + maxSpeed));
+        l.acoustic = std::min(l.acoustic, 2.0 * s.solid.maxSubSteps *
+                                              solidAcousticLimit(s, maxSpeed, TimeStepLimitsT<double>::acousticCoefficient));
     return l;
 }
 
@@ -303,10 +316,8 @@ TimeStepLimitsT<double> stepLimits(const SolverSettings& s, double maxSpeed)
 // adjusts, 0.25 otherwise (the limits of stepLimits()); 1 without sub-cycling.
 int solidSubSteps(const TimeControl& tc, const SolverSettings& s, double deltaT, double maxSpeed)
 {
-    const double solidWave = s.maxSolidWaveSpeed();
-    if (!s.solid.subCycling || solidWave == 0) return 1;
-    const double C = tc.adjustTimeStep ? tc.maxCo : TimeStepLimitsT<double>::acousticCoefficient;
-    const double limit = C * s.h() / (solidWave + maxSpeed);
+    if (!s.solid.subCycling || s.maxSolidWaveSpeed() == 0) return 1;
+    const double limit = solidAcousticLimit(s, maxSpeed, acousticCourant(tc));
     return std::max(1, int(std::ceil(0.5 * deltaT / limit * (1 - 1e-9))));
 }
 
@@ -420,7 +431,7 @@ void runSolver(const SolverOptions& options)
             std::printf("Solid sub-cycling: %d solid steps in each half of this step, at most %d (the solid's "
                         "own limit, C h / (c_L + |v|max) with C = %g)\n",
                         solidSubSteps(tc, settings, dt, engine->maxSpeed()), settings.solid.maxSubSteps,
-                        tc.adjustTimeStep ? tc.maxCo : TimeStepLimitsT<double>::acousticCoefficient);
+                        acousticCourant(tc));
         std::printf("\n");
     }
     if (options.benchmarkSteps > 0)

@@ -543,7 +543,6 @@ private:
         });
         if (coupled_)
             timed("structureLoads", [&] {
-                const std::size_t n = fields_.count();
                 const StructureLoads<ArtificialVisc> pass{
                     s, kernel, typename StructureLoads<ArtificialVisc>::Pair{momentum.artificialViscosity},
                     solid_->list(), nearBoundary_.data(), structureForce(r),
