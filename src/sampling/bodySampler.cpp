@@ -37,6 +37,12 @@ std::vector<std::string> BodySampler::requiredFields() const
     return {fieldName::position, fieldName::velocity, fieldName::mass, fieldName::body};
 }
 
+// the solid's strain energy, when the state has its stresses
+std::vector<std::string> BodySampler::optionalFields() const
+{
+    return {fieldName::material, deviatoricStressField, fieldName::density, fieldName::pressure};
+}
+
 void BodySampler::start(const SampledState& initial)
 {
     body_ = bodyIndex(initial, dict_, "body");
@@ -75,9 +81,7 @@ void BodySampler::readModuli(const SampledState& initial)
                          SourceLocation{initial.path});
     material_ = materials[std::size_t(m)];
 
-    // <case>/<time>/particles.h5 -> <case>/constant/physicalProperties
-    const std::string props =
-        (std::filesystem::path(initial.path).parent_path().parent_path() / "constant" / "physicalProperties").string();
+    const std::string props = (std::filesystem::path(initial.caseDir) / "constant" / "physicalProperties").string();
     const Dictionary top = Dictionary::readFile(props);
     const Dictionary& mats = top.subDict("materials");
     if (!mats.isDict(material_))

@@ -29,6 +29,7 @@ public:
     static std::unique_ptr<Sampler> create(const std::string& name, const Dictionary& dict);
 
     std::vector<std::string> requiredFields() const override;
+    std::vector<std::string> optionalFields() const override;
     void start(const SampledState& initial) override;
     std::vector<std::string> columns() const override;
     std::vector<std::string> description() const override;

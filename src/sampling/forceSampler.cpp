@@ -27,6 +27,7 @@ std::unique_ptr<Sampler> ForceSampler::create(const std::string& name, const Dic
 
 // fluidForce is not required here: the initial state (blockParticles) has none
 std::vector<std::string> ForceSampler::requiredFields() const { return {fieldName::position, fieldName::body}; }
+std::vector<std::string> ForceSampler::optionalFields() const { return {fieldName::fluidForce, fieldName::referencePosition}; }
 
 void ForceSampler::start(const SampledState& initial)
 {

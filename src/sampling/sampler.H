@@ -27,6 +27,9 @@ public:
 
     // fields every sampled state must have
     virtual std::vector<std::string> requiredFields() const = 0;
+    // fields it reads when the state has them (the in-loop samplers get the
+    // required and these from the device, no others)
+    virtual std::vector<std::string> optionalFields() const { return {}; }
     virtual void start(const SampledState& initial) = 0;
     virtual std::vector<std::string> columns() const = 0;
     // lines for the '#' header of the output (what is sampled, the rule used)

@@ -22,10 +22,10 @@
 // a restarted run writes a new start-time folder. `probeHistory -functions`
 // concatenates the folders in time order, computes the metrics and plots.
 //
-// Sampling downloads the state from the device (like a write, the only
-// other host<->device traffic of the time loop besides small reductions):
-// its cost per sample is that of a download, and executeInterval sets how
-// often it is paid.
+// Sampling downloads from the device only the fields the functions read
+// (sampledFields(): each sampler's required and optional fields), the only
+// host<->device traffic of the time loop besides small reductions and
+// writes; executeInterval sets how often it is paid.
 #pragma once
 #include "samplerSetup.H"
 #include "stateFieldAccess.H"
@@ -46,6 +46,8 @@ public:
     bool empty() const { return functions_.empty(); }
     // fields every function needs in the sampled states
     std::vector<std::string> requiredFields() const;
+    // the fields any function reads (required or optional): all a sampled state needs
+    std::vector<std::string> sampledFields() const;
     // does any function sample the state after step `index`?
     bool due(long index) const;
 

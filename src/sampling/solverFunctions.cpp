@@ -45,13 +45,27 @@ SolverFunctions::SolverFunctions(const std::string& caseDir) : caseDir_(caseDir)
     }
 }
 
+namespace
+{
+void addOnce(std::vector<std::string>& names, const std::vector<std::string>& more)
+{
+    for (const std::string& name : more)
+        if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+}
+}
+
 std::vector<std::string> SolverFunctions::requiredFields() const
 {
     std::vector<std::string> required;
-    for (const Function& f : functions_)
-        for (const std::string& name : f.setup.sampler->requiredFields())
-            if (std::find(required.begin(), required.end(), name) == required.end()) required.push_back(name);
+    for (const Function& f : functions_) addOnce(required, f.setup.sampler->requiredFields());
     return required;
+}
+
+std::vector<std::string> SolverFunctions::sampledFields() const
+{
+    std::vector<std::string> names = requiredFields();
+    for (const Function& f : functions_) addOnce(names, f.setup.sampler->optionalFields());
+    return names;
 }
 
 bool SolverFunctions::due(long index) const
@@ -65,7 +79,7 @@ void SolverFunctions::start(const SampledState& current, const std::string& star
     const auto times = listTimes(caseDir_);
     const bool fromCurrent = times.empty() || times.front().second == current.timeName;
     const SampledState first =
-        fromCurrent ? SampledState{} : readSampledState(caseDir_, times.front().first, times.front().second, requiredFields());
+        fromCurrent ? SampledState() : readSampledState(caseDir_, times.front().first, times.front().second, requiredFields());
     for (Function& f : functions_)
     {
         f.setup.sampler->start(fromCurrent ? current : first);

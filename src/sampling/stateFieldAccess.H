@@ -13,7 +13,8 @@ struct SampledState
 {
     double time = 0;
     std::string timeName;  // the time folder's name
-    std::string path;      // <case>/<timeName>/particles.h5
+    std::string path;      // <case>/<timeName>/particles.h5, or what the solver's current state is
+    std::string caseDir;   // the case directory (for its constant/ dictionaries)
     ParticleFields fields;
     StateMetadata meta;
 };

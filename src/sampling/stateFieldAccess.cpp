@@ -14,6 +14,7 @@ SampledState readSampledState(const std::string& caseDir, double time, const std
     s.time = time;
     s.timeName = timeName;
     s.path = stateFilePath(caseDir, timeName);
+    s.caseDir = caseDir;
     s.fields = readState(s.path, &s.meta, required);
     return s;
 }

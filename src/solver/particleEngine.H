@@ -115,6 +115,8 @@ public:
     virtual double maxSpeed() = 0;
     // copy the whole state to the host (for output)
     virtual void download(ParticleFields& host) = 0;
+    // copy only the fields named (those that exist) to the host (for the in-loop samplers)
+    virtual void download(ParticleFields& host, const std::vector<std::string>& names) = 0;
 
     virtual void enableTimings(bool on) = 0;
     virtual const StageTimings& timings() const = 0;

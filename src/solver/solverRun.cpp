@@ -204,13 +204,14 @@ std::string writeTime(ParticleEngine& engine, const std::string& caseDir, const 
     return name;
 }
 
-// The engine's current state as the in-loop samplers see it: the fields, the
-// case attributes (bodies, dp, ...) and the time.
-SampledState currentState(ParticleEngine& engine, double t, const std::string& name,
-                          const std::map<std::string, std::string>& caseAttrs)
+// The engine's current state as the in-loop samplers see it: the fields they
+// read (only those leave the device), the case attributes (bodies, dp, ...) and the time.
+SampledState currentState(ParticleEngine& engine, const SolverFunctions& functions, const std::string& caseDir,
+                          double t, const std::string& name, const std::map<std::string, std::string>& caseAttrs)
 {
     SampledState s;
-    engine.download(s.fields);
+    engine.download(s.fields, functions.sampledFields());
+    s.caseDir = caseDir;
     s.time = t;
     s.timeName = name;
     s.path = "the solver's state at t = " + exactText(t);
@@ -453,7 +454,7 @@ void runSolver(const SolverOptions& options)
     SolverFunctions functions(caseDir);
     if (!functions.empty())
     {
-        functions.start(currentState(*engine, t, startName, caseAttrs), startName);
+        functions.start(currentState(*engine, functions, caseDir, t, startName, caseAttrs), startName);
         for (const std::string& f : functions.dataFiles()) std::printf("Function output: %s\n", f.c_str());
     }
     // a fixed step runs while endTime is more than half a step ahead (OpenFOAM);
@@ -491,7 +492,7 @@ void runSolver(const SolverOptions& options)
         }
         writtenNow = false;
         if (!functions.empty() && functions.due(index))
-            functions.sample(currentState(*engine, t, timeName(t, tc.timePrecision), caseAttrs), index);
+            functions.sample(currentState(*engine, functions, caseDir, t, timeName(t, tc.timePrecision), caseAttrs), index);
         if (schedule.due(t, index, dt))
         {
             good = {writeTime(*engine, caseDir, tc, t, index, dt, fixedStep, written, caseAttrs), index};
@@ -517,7 +518,7 @@ void runSolver(const SolverOptions& options)
     if (!writtenNow) writeTime(*engine, caseDir, tc, t, index, dt, fixedStep, written, caseAttrs);
     if (!functions.empty())
     {
-        functions.sample(currentState(*engine, t, timeName(t, tc.timePrecision), caseAttrs), index, true);
+        functions.sample(currentState(*engine, functions, caseDir, t, timeName(t, tc.timePrecision), caseAttrs), index, true);
         functions.write();
     }
     const double wall = secondsSince(wall0);

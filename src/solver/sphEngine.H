@@ -313,6 +313,7 @@ public:
     }
 
     void download(ParticleFields& host) override { fields_.download(host); }
+    void download(ParticleFields& host, const std::vector<std::string>& names) override { fields_.download(host, names); }
 
     void enableTimings(bool on) override { timing_ = on; timings_.clear(); }
     const StageTimings& timings() const override { return timings_; }

@@ -7,6 +7,7 @@
 #include "deviceArray.H"
 #include "hostDevice.H"
 #include "particleFields.H"
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -64,15 +65,10 @@ public:
     }
 
     // copies every field back into 'host' (fields are created as needed)
-    void download(ParticleFields& host) const
-    {
-        host = ParticleFields(count_);
-        for (const Buffer& b : buffers_)
-        {
-            FieldArray& f = host.addRaw(b.name, b.type, b.components);
-            b.data.download(f.bytes.data());
-        }
-    }
+    void download(ParticleFields& host) const { copyToHost(host, nullptr); }
+    // copies back only the fields named in 'names' that exist (the in-loop
+    // samplers' fields: the rest stays on the device)
+    void download(ParticleFields& host, const std::vector<std::string>& names) const { copyToHost(host, &names); }
 
     std::size_t count() const { return count_; }
     bool has(const std::string& name) const { return find(name) != nullptr; }
@@ -169,6 +165,16 @@ public:
     }
 
 private:
+    void copyToHost(ParticleFields& host, const std::vector<std::string>* names) const
+    {
+        host = ParticleFields(count_);
+        for (const Buffer& b : buffers_)
+        {
+            if (names && std::find(names->begin(), names->end(), b.name) == names->end()) continue;
+            FieldArray& f = host.addRaw(b.name, b.type, b.components);
+            b.data.download(f.bytes.data());
+        }
+    }
     struct Buffer
     {
         std::string name;

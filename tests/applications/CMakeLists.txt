@@ -10,7 +10,8 @@ target_compile_definitions(sphAppTestSupport PUBLIC
   SPH_FSI_FOAM_EXE="$<TARGET_FILE:sphFsiFoam>"
   SPH_DICTIONARY_EXE="$<TARGET_FILE:sphDictionaryApp>"
   SPH_PROBE_HISTORY_EXE="$<TARGET_FILE:probeHistory>"
-  SPH_APP_TEST_CASES="${CMAKE_CURRENT_SOURCE_DIR}/cases")
+  SPH_APP_TEST_CASES="${CMAKE_CURRENT_SOURCE_DIR}/cases"
+  SPH_STABILITY_TEST_CASES="${CMAKE_CURRENT_SOURCE_DIR}/../stability/cases")
 add_dependencies(sphAppTestSupport blockParticles sphFsiFoam sphDictionaryApp probeHistory)
 
 sph_add_gtest(applicationTests

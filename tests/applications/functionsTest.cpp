@@ -2,7 +2,8 @@
 // end to end: the same sampler entry gives the same numbers in the loop as
 // probeHistory gives afterwards from the written states; a restarted run
 // continues in a new start-time folder that probeHistory -functions
-// concatenates in time order; bad entries stop with a located error.
+// concatenates in time order; a solid body's energies are sampled in the loop
+// from a run started elsewhere than the case; bad entries stop with a located error.
 #include "appTestSupport.H"
 #include <gtest/gtest.h>
 #include <fstream>
@@ -100,6 +101,43 @@ TEST(SolverFunctions, RestartContinuesInANewStartTimeFolderAndProbeHistoryConcat
     EXPECT_NEAR(firstNumber(all.back()), 0.004, 1e-12);
     EXPECT_EQ(dataRows(c / "postProcessing/column/column.all.dat").size(), 21u);
     EXPECT_TRUE(std::filesystem::is_regular_file(c / "postProcessing/front/front.png"));
+}
+
+// the body sampler of a solid reads the case's constant/physicalProperties
+// for its strain energy: the in-loop one found it relative to the working
+// directory (the solver run with -case from elsewhere stopped), and it
+// gets the solid's stresses from the device though they are optional fields
+TEST(SolverFunctions, SolidBodyEnergiesInTheLoopEqualThoseOfTheWrittenStates)
+{
+    CaseCopy c(std::filesystem::path(SPH_STABILITY_TEST_CASES) / "plate", "functionsSolidBody");
+    c.set("system/controlDict", "endTime", "0.002");
+    c.set("system/controlDict", "writeControl", "timeStep");
+    c.set("system/controlDict", "writeInterval", "20");
+    c.set("system/controlDict", "functions/plate/executeInterval", "20");
+    ASSERT_EQ(c.blockParticles().exitCode, 0);
+    const AppResult run = c.sphFsiFoam();
+    ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+    const std::vector<std::string> inLoop = dataRows(c / "postProcessing/plate/0/plate.dat");
+    ASSERT_GE(inLoop.size(), 3u);
+
+    std::filesystem::rename(c / "postProcessing", c / "postProcessing.inLoop");
+    writeText(c / "system/probeHistoryDict", "FoamFile { format ascii; class dictionary; object probeHistoryDict; }\n"
+                                             "samplers { plate { type body; body plate; } }\n");
+    const AppResult collect = probeHistory(c);
+    ASSERT_EQ(collect.exitCode, 0) << collect.out << collect.err;
+    // the same numbers (the time column of the written states has the time folders' precision)
+    const std::vector<std::string> post = dataRows(c / "postProcessing/plate/0/plate.dat");
+    ASSERT_EQ(post.size(), inLoop.size());
+    for (std::size_t k = 0; k < post.size(); ++k) EXPECT_EQ(post[k].substr(17), inLoop[k].substr(17)) << k;
+    // the columns after time: 9 of the box and centre, kineticEnergy, mass,
+    // strainEnergy, totalEnergy; the plate is released from its bending
+    // mode's velocity, so its strain energy grows from zero
+    std::istringstream last(inLoop.back());
+    std::vector<double> v;
+    for (double x; last >> x;) v.push_back(x);
+    ASSERT_EQ(v.size(), 14u) << inLoop.back();
+    EXPECT_GT(v[12], 0.0);
+    EXPECT_NEAR(v[13], v[10] + v[12], 1e-6 * v[13]);
 }
 
 TEST(SolverFunctions, BadEntriesAndMissingOutputAreLocatedErrors)

@@ -62,7 +62,8 @@ SampledState stressedState(const ScratchDirectory& dir, bool withStress)
     ps[1].body = 1; ps[1].kind = ParticleKind::solid; ps[1].mass = 1; ps[1].density = 1250; ps[1].pressure = -100;
     ps[2].body = 0; ps[2].mass = 5; ps[2].pressure = 1e6; ps[2].v = {1, 0, 0};
     SampledState s;
-    s.path = dir / "0.5/particles.h5";  // the case is dir
+    s.path = dir / "0.5/particles.h5";
+    s.caseDir = dir.str();
     s.fields = makeFields(ps);
     std::int32_t* material = s.fields.add<std::int32_t>(fieldName::material);
     material[0] = material[1] = 1;

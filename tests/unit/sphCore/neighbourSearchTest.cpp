@@ -89,3 +89,20 @@ TEST(NeighbourSearch, ReorderKeepsEveryField)
         EXPECT_EQ(p[1000 + k], p0[1000 + i]);
     }
 }
+
+// the in-loop samplers' download: the fields named (and existing) only, each whole
+TEST(DeviceFields, DownloadOfNamedFieldsCopiesThoseAlone)
+{
+    const ParticleFields f = test::randomParticles(200, 1.0, 5);
+    DeviceFields<HostExec> d;
+    d.upload(f);
+    ParticleFields some;
+    d.download(some, {"position", "noSuchField"});
+    ASSERT_EQ(some.count(), 200u);
+    ASSERT_EQ(some.fields().size(), 1u);
+    EXPECT_TRUE(some.has("position"));
+    EXPECT_EQ(some.field("position").bytes, f.field("position").bytes);
+    ParticleFields all;
+    d.download(all);
+    EXPECT_TRUE(all.identical(f));
+}
