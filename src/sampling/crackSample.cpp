@@ -6,6 +6,8 @@
 #include "gnuplotPlot.H"
 #include "samplerOutput.H"
 #include "stateFieldAccess.H"
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -137,6 +139,36 @@ std::string dataText(const CrackSampleReport& report, double threshold)
     return os.str();
 }
 
+// against the crack dictionary's initiationReference and branchingReference:
+// the signed errors (time - reference) and timingError, the larger of their
+// sizes (the one figure a parameter study ranks by); "none" where a time
+// is missing (no crack, no branching)
+std::string timingErrorsText(const CrackHistory& h, const CrackTipSettings& cs)
+{
+    std::string s;
+    std::optional<double> initiation, branching;
+    if (cs.initiationReference > 0)
+    {
+        if (h.initiationTime()) initiation = *h.initiationTime() - cs.initiationReference;
+        s += "initiationReference " + number(cs.initiationReference) + "\n";
+        s += "initiationError  " + optionalText(initiation) + "\n";
+    }
+    if (cs.branchingReference > 0)
+    {
+        if (h.branchingTime()) branching = *h.branchingTime() - cs.branchingReference;
+        s += "branchingReference " + number(cs.branchingReference) + "\n";
+        s += "branchingError   " + optionalText(branching) + "\n";
+    }
+    if (cs.initiationReference > 0 || cs.branchingReference > 0)
+    {
+        const bool complete = (cs.initiationReference <= 0 || initiation) && (cs.branchingReference <= 0 || branching);
+        std::optional<double> worst;
+        if (complete) worst = std::max(initiation ? std::fabs(*initiation) : 0.0, branching ? std::fabs(*branching) : 0.0);
+        s += "timingError      " + optionalText(worst) + "\n";
+    }
+    return s;
+}
+
 std::string summaryText(const CrackSampleReport& r)
 {
     std::string s = "# crackSample: times in s, lengths in m, speeds in m/s\n";
@@ -150,6 +182,7 @@ std::string summaryText(const CrackSampleReport& r)
         s += "maxTipSpeedTime  " + optionalText(h.maxTipSpeedTime()) + "\n";
         s += "finalCrackLength " + number(h.finalCrackLength()) + "\n";
         if (r.crackSettings.rayleighSpeed > 0) s += "rayleighSpeed    " + number(r.crackSettings.rayleighSpeed) + "\n";
+        s += timingErrorsText(h, r.crackSettings);
     }
     if (r.fragmentsCounted)
     {

@@ -81,6 +81,9 @@ struct CrackTipSettings
     int body = -1;          // index of bodyName in the case's bodies, -1 = every solid body
     double dp = 0;          // 0 = take the state's dp attribute
     double rayleighSpeed = 0;  // 0 = none
+    // measured or published initiation and branching times [s] that the
+    // summary compares with (initiationError, branchingError, timingError); 0 = none
+    double initiationReference = 0, branchingReference = 0;
 };
 
 // The crack sub-dictionary (keywords checked, located errors: direction or

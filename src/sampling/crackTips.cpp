@@ -119,7 +119,7 @@ const CrackHistoryEntry* fastest(const std::vector<CrackHistoryEntry>& entries)
 CrackTipSettings readCrackTipSettings(const Dictionary& d, double damageThreshold)
 {
     d.checkKeywords({"body", "origin", "direction", "branchAxis", "sliceWidth", "gap", "minParticles", "dp",
-                     "rayleighSpeed"});
+                     "rayleighSpeed", "initiationReference", "branchingReference"});
     CrackTipSettings s;
     s.damageThreshold = damageThreshold;
     s.bodyName = d.getWordOr("body", "");
@@ -139,6 +139,8 @@ CrackTipSettings readCrackTipSettings(const Dictionary& d, double damageThreshol
     s.minParticles = std::size_t(minParticles);
     if (d.found("dp")) s.dp = d.getPositive("dp", &dimLength);
     if (d.found("rayleighSpeed")) s.rayleighSpeed = d.getPositive("rayleighSpeed", &dimVelocity);
+    if (d.found("initiationReference")) s.initiationReference = d.getPositive("initiationReference", &dimTime);
+    if (d.found("branchingReference")) s.branchingReference = d.getPositive("branchingReference", &dimTime);
     return s;
 }
 

@@ -248,6 +248,35 @@ TEST(CrackSampleCrack, seriesGivesInitiationBranchingLengthAndSpeed)
     EXPECT_EQ(rows[3][13], "-1");  // fragments
 }
 
+// the errors against reference times: signed, and timingError the larger
+// size; none where the run has no such time (here: no branching)
+TEST(CrackSampleCrack, referenceTimesGiveSignedErrorsAndTheLargerSize)
+{
+    auto summaryOf = [](const std::string& name, bool branched, const std::string& references) {
+        ScratchDirectory dir(name);
+        const std::vector<Particle> ps = plateParticles();
+        writeTime(dir, 0, withDamage(ps, [](const Particle&) { return 0.0; }), plateMetadata(0));
+        writeTime(dir, 1e-5, withDamage(ps, straight(1.25)), plateMetadata(1e-5));
+        writeTime(dir, 2e-5, withDamage(ps, branched ? yShaped(2.75) : straight(2.75)), plateMetadata(2e-5));
+        writeTime(dir, 3e-5, withDamage(ps, branched ? yShaped(3.75) : straight(3.75)), plateMetadata(3e-5));
+        std::string dict = crackDict;
+        dict.insert(dict.rfind('}'), references);
+        writeFile(dir, "system/crackSampleDict", dict);
+        return readFile(run(dir, false, nullptr).summaryFile);
+    };
+    // initiation at 1e-5 (reference 1.4e-5: -4e-6), branching at 2e-5 (reference 1.5e-5: +5e-6)
+    const std::string both = summaryOf("crackRefs", true, "    initiationReference 1.4e-5;\n    branchingReference 1.5e-5;\n");
+    EXPECT_NE(both.find("initiationError  -4e-06\n"), std::string::npos) << both;
+    EXPECT_NE(both.find("branchingError   5e-06\n"), std::string::npos) << both;
+    EXPECT_NE(both.find("timingError      5e-06\n"), std::string::npos) << both;
+    const std::string unbranched = summaryOf("crackRefsStraight", false, "    branchingReference 1.5e-5;\n");
+    EXPECT_NE(unbranched.find("branchingError   none\n"), std::string::npos) << unbranched;
+    EXPECT_NE(unbranched.find("timingError      none\n"), std::string::npos) << unbranched;
+    EXPECT_EQ(unbranched.find("initiationError"), std::string::npos) << unbranched;
+    const std::string none = summaryOf("crackNoRefs", true, "");
+    EXPECT_EQ(none.find("timingError"), std::string::npos) << none;
+}
+
 TEST(CrackSampleCrack, plotDrawsTheTipSpeed)
 {
     ScratchDirectory dir("crackSamplePlot");
