@@ -1,6 +1,6 @@
 // The arithmetic of #eval{ }: + - * / ^, unary minus, parentheses, numbers,
 // pi, $var (resolved by the caller) and sqrt pow exp log sin cos tan asin
-// acos atan abs min max. Errors throw FatalError("Bad #eval", ..., where).
+// acos atan abs floor ceil min max. Errors throw FatalError("Bad #eval", ..., where).
 #pragma once
 #include "sphCore/fatalError.H"
 #include <functional>

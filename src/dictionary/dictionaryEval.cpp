@@ -159,13 +159,13 @@ private:
             return M_PI;
         }
         static const char* const one[] = {"sqrt", "exp", "log", "sin", "cos", "tan",
-                                          "asin", "acos", "atan", "abs"};
+                                          "asin", "acos", "atan", "abs", "floor", "ceil"};
         static const char* const two[] = {"pow", "min", "max"};
         int args = 0;
         for (const char* f : one) if (name == f) args = 1;
         for (const char* f : two) if (name == f) args = 2;
         if (args == 0)
-            fail("unknown function or name '" + name + "' (valid: abs acos asin atan cos exp log "
+            fail("unknown function or name '" + name + "' (valid: abs acos asin atan ceil cos exp floor log "
                                                         "max min pi pow sin sqrt tan)");
         expect('(');
         const double a = expression(depth + 1);
@@ -186,6 +186,8 @@ private:
         if (name == "acos") return std::acos(a);
         if (name == "atan") return std::atan(a);
         if (name == "abs") return std::fabs(a);
+        if (name == "floor") return std::floor(a);
+        if (name == "ceil") return std::ceil(a);
         if (name == "pow") return std::pow(a, b);
         if (name == "min") return std::fmin(a, b);
         return std::fmax(a, b);
