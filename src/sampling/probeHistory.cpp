@@ -47,10 +47,7 @@ std::vector<SamplerReport> sampleWrittenStates(const ProbeHistoryOptions& option
     const auto all = listTimes(caseDir);
     const auto times = selectTimes(caseDir, options.times);
 
-    std::vector<std::string> required;
-    for (const SamplerSetup& s : setups)
-        for (const std::string& f : s.sampler->requiredFields())
-            if (std::find(required.begin(), required.end(), f) == required.end()) required.push_back(f);
+    const std::vector<std::string> required = samplerFields(setups, false);
 
     const SampledState initial = readSampledState(caseDir, all.front().first, all.front().second, required);
     std::vector<SamplerReport> reports;

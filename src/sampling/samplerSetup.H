@@ -32,6 +32,10 @@ struct SamplerSetup
 // reference or metric.
 std::vector<SamplerSetup> readSamplerSetups(const Dictionary& samplers, const std::string& caseDir);
 
+// The fields the samplers need, each once in first-use order: their required
+// fields, and with optional also those they read when present
+std::vector<std::string> samplerFields(const std::vector<SamplerSetup>& setups, bool optional);
+
 struct SamplerReport
 {
     std::string name, type;

@@ -160,4 +160,17 @@ void finishSamplerReport(const SamplerSetup& s, SamplerReport& r, const std::str
         log << "Wrote " << r.pngFile << "\n";
     }
 }
+
+std::vector<std::string> samplerFields(const std::vector<SamplerSetup>& setups, bool optional)
+{
+    std::vector<std::string> names;
+    auto addOnce = [&](const std::vector<std::string>& more) {
+        for (const std::string& name : more)
+            if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    };
+    for (const SamplerSetup& s : setups) addOnce(s.sampler->requiredFields());
+    if (optional)
+        for (const SamplerSetup& s : setups) addOnce(s.sampler->optionalFields());
+    return names;
+}
 }

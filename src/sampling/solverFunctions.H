@@ -45,9 +45,9 @@ public:
 
     bool empty() const { return functions_.empty(); }
     // fields every function needs in the sampled states
-    std::vector<std::string> requiredFields() const;
+    const std::vector<std::string>& requiredFields() const { return requiredFields_; }
     // the fields any function reads (required or optional): all a sampled state needs
-    std::vector<std::string> sampledFields() const;
+    const std::vector<std::string>& sampledFields() const { return sampledFields_; }
     // does any function sample the state after step `index`?
     bool due(long index) const;
 
@@ -74,6 +74,7 @@ private:
 
     std::string caseDir_;
     std::vector<Function> functions_;
+    std::vector<std::string> requiredFields_, sampledFields_;
 };
 
 // The samplers of controlDict's functions with their executeInterval

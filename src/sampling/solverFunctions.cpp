@@ -36,36 +36,16 @@ std::vector<SamplerSetup> readFunctionSetups(const std::string& caseDir)
 
 SolverFunctions::SolverFunctions(const std::string& caseDir) : caseDir_(caseDir)
 {
-    for (SamplerSetup& s : readFunctionSetups(caseDir))
+    std::vector<SamplerSetup> setups = readFunctionSetups(caseDir);
+    requiredFields_ = samplerFields(setups, false);
+    sampledFields_ = samplerFields(setups, true);
+    for (SamplerSetup& s : setups)
     {
         Function f;
         f.interval = executeInterval(s.dict);
         f.setup = std::move(s);
         functions_.push_back(std::move(f));
     }
-}
-
-namespace
-{
-void addOnce(std::vector<std::string>& names, const std::vector<std::string>& more)
-{
-    for (const std::string& name : more)
-        if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
-}
-}
-
-std::vector<std::string> SolverFunctions::requiredFields() const
-{
-    std::vector<std::string> required;
-    for (const Function& f : functions_) addOnce(required, f.setup.sampler->requiredFields());
-    return required;
-}
-
-std::vector<std::string> SolverFunctions::sampledFields() const
-{
-    std::vector<std::string> names = requiredFields();
-    for (const Function& f : functions_) addOnce(names, f.setup.sampler->optionalFields());
-    return names;
 }
 
 bool SolverFunctions::due(long index) const

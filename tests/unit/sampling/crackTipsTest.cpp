@@ -312,6 +312,11 @@ TEST(CrackSampleCrack, keywordErrorsNameTheKeyword)
     EXPECT_NE(e.find("crackSampleDict:6"), std::string::npos) << e;
     e = errorFor(good + "gap 1;\n");
     EXPECT_NE(e.find("keyword 'gap'"), std::string::npos) << e;
+    e = errorFor(good + "branchingReference -5e-5;\n");
+    EXPECT_NE(e.find("keyword 'branchingReference'"), std::string::npos) << e;
+    EXPECT_NE(e.find("crackSampleDict:6"), std::string::npos) << e;
+    e = errorFor(good + "initiationReference 12 us;\n");
+    EXPECT_NE(e.find("initiationReference"), std::string::npos) << e;
     e = errorFor(good + "body column;\n");
     EXPECT_NE(e.find("is a fluid body"), std::string::npos) << e;
     e = errorFor(good + "body plate;\n");
