@@ -201,24 +201,74 @@ TextEdit checked(const std::string& path, std::string edited, const Dictionary& 
     return {std::move(edited), std::move(notes)};
 }
 
-// The line of a '#remove' directive in text that names word (as '#remove word'
-// or in '#remove (a word b)'), 0 if none.
-int removeDirectiveLine(const std::string& text, const std::string& word)
+// A '#remove' directive that names a word: the directive's text [begin, end),
+// the name's, and whether it is the only name it drops.
+struct RemoveDirective
 {
+    std::size_t begin, end, nameBegin;
+    bool onlyName;
+};
+
+std::vector<RemoveDirective> removeDirectivesNaming(const std::string& text, const std::string& word)
+{
+    std::vector<RemoveDirective> found;
     for (std::size_t at = text.find("#remove"); at != std::string::npos; at = text.find("#remove", at + 7))
     {
         std::size_t k = at + 7;
         while (k < text.size() && std::isspace(static_cast<unsigned char>(text[k]))) ++k;
         const bool list = k < text.size() && text[k] == '(';
-        const std::size_t end = list ? text.find(')', k) : text.find_first_of(" \t\r\n;", k);
-        std::string names = text.substr(list ? k + 1 : k, end == std::string::npos ? std::string::npos
-                                                                                    : end - (list ? k + 1 : k));
-        std::replace_if(names.begin(), names.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); },
-                        ' ');
-        for (const std::string& name : splitString(names, ' '))
-            if (name == word) return lineOf(text, at);
+        const std::size_t namesEnd = std::min(list ? text.find(')', k) : text.find_first_of(" \t\r\n;", k), text.size());
+        std::vector<std::pair<std::size_t, std::size_t>> names;  // [begin, end) of each name
+        for (std::size_t n = list ? k + 1 : k; n < namesEnd;)
+        {
+            while (n < namesEnd && std::isspace(static_cast<unsigned char>(text[n]))) ++n;
+            std::size_t e = n;
+            while (e < namesEnd && !std::isspace(static_cast<unsigned char>(text[e]))) ++e;
+            if (e > n) names.emplace_back(n, e);
+            n = e;
+        }
+        for (const auto& [n, e] : names)
+            if (text.compare(n, e - n, word) == 0)
+                found.push_back({at, std::min(list ? namesEnd + 1 : namesEnd, text.size()), n, names.size() == 1});
     }
-    return 0;
+    return found;
+}
+
+// text as if its #remove directives did not name word: the name (or a
+// directive that drops nothing else) overwritten with blanks, so that every
+// other offset stays as it is
+std::string withoutRemoveOf(std::string text, const std::string& word)
+{
+    for (const RemoveDirective& d : removeDirectivesNaming(text, word))
+    {
+        if (d.onlyName) std::fill(text.begin() + d.begin, text.begin() + d.end, ' ');
+        else std::fill(text.begin() + d.nameBegin, text.begin() + d.nameBegin + word.size(), ' ');
+    }
+    return text;
+}
+
+// A variable the file drops again with #remove (a tutorial's geometry
+// parameter, used by the entries above the #remove) is set where the file
+// defines it; the #remove stays. The check reads the edited text as if the
+// #remove spared the variable, so the entries that use it are seen to follow.
+TextEdit setRemovedVariable(const std::string& path, const std::string& text, const std::string& key,
+                            const std::string& value, const std::string& etcDir, int removeLine)
+{
+    const std::string kept = withoutRemoveOf(text, key);
+    const Dictionary keptBefore = Dictionary::parseString(kept, path, etcDir);
+    const Entry* existing = keptBefore.lookupScoped(key);
+    if (!existing || !writtenIn(*existing, path))
+        throw FatalError("Cannot set",
+                         "'" + key + "' is dropped by the #remove at " + path + ":" + std::to_string(removeLine) +
+                             " and is not defined in this file's text above it; set it where it is defined",
+                         SourceLocation{path, removeLine, removeLine});
+    Dictionary expected = keptBefore;
+    expected.set(key, value);
+    const std::string edited = replacedValue(text, *existing, value);
+    readEdited(path, edited, key, etcDir);
+    TextEdit e = checked(path, withoutRemoveOf(edited, key), expected, key, etcDir, {});
+    e.text = edited;
+    return e;
 }
 
 TextEdit setOrAdd(const std::string& path, const std::string& text, const std::string& key,
@@ -226,16 +276,15 @@ TextEdit setOrAdd(const std::string& path, const std::string& text, const std::s
 {
     const std::string value = trimmed(valueText);
     const Dictionary before = Dictionary::parseString(text, path, etcDir);
-    // A variable the file drops again with #remove (a tutorial's geometry
-    // parameter) is not in the result: appending it after the #remove would
-    // leave an entry the file's reader does not know, and the entries that
-    // used it unchanged.
+    // A variable the file drops again with #remove is not in the result:
+    // appending it after the #remove would leave an entry the file's reader
+    // does not know, and the entries that used it unchanged.
     if (!add && !before.lookupScoped(key))
-        if (const int line = removeDirectiveLine(text, key))
-            throw FatalError("Cannot set", "'" + key + "' is dropped again by the #remove at " + path + ":" +
-                                               std::to_string(line) + "; the entries above that line use it, so set "
-                                               "it where it is defined in the file's text",
-                             SourceLocation{path, line, line});
+    {
+        const std::vector<RemoveDirective> removes = removeDirectivesNaming(text, key);
+        if (!removes.empty())
+            return setRemovedVariable(path, text, key, value, etcDir, lineOf(text, removes.front().begin));
+    }
     Dictionary expected = before;
     if (add) expected.add(key, value);
     else expected.set(key, value);

@@ -206,19 +206,29 @@ TEST(DictionaryTextEdit, tutorialBlockParticlesDictKeepsEverythingButTheEditedLi
 }
 
 // A variable the file drops again with #remove (the tutorials' geometry
-// parameters): -set is an error naming the #remove's line, not an appended
-// entry that the file's reader would reject
-TEST(DictionaryTextEdit, setOfAVariableDroppedByRemoveIsAnErrorAtTheRemove)
+// parameters) is set where the file defines it: the entries above the
+// #remove follow it, the #remove stays, the variable stays dropped
+TEST(DictionaryTextEdit, setOfAVariableDroppedByRemoveChangesItWhereItIsDefined)
 {
     const CaseFile c;
-    const std::string text = "W 0.05;\ndp 0.01;\nbox ($W $dp 1);\n\n#remove (W other)\n";
-    FatalError e = errorOf([&] { setInText(c.path, text, "W", "0.02", c.etc); });
-    EXPECT_EQ(e.title(), "Cannot set");
-    EXPECT_TRUE(contains(e.message(), "dropped again by the #remove at " + c.path + ":5")) << e.message();
-    EXPECT_EQ(e.where().firstLine, 5);
-    e = errorOf([&] { setInText(c.path, "W 0.05;\nx $W;\n#remove W\n", "W", "0.02", c.etc); });
-    EXPECT_EQ(e.title(), "Cannot set");
+    const std::string text = "W 0.05;   // width\ndp 0.01;\nbox ($W $dp 1);\n\n#remove (W other)\n";
+    const TextEdit e = setInText(c.path, text, "W", "0.02", c.etc);
+    EXPECT_EQ(e.text, "W 0.02;   // width\ndp 0.01;\nbox ($W $dp 1);\n\n#remove (W other)\n");
+    const Dictionary after = Dictionary::parseString(e.text, c.path);
+    EXPECT_EQ(after.lookupScoped("W"), nullptr);
+    EXPECT_EQ(after.getVector("box")[0], 0.02);
+    ASSERT_EQ(e.notes.size(), 1u);
+    EXPECT_TRUE(contains(e.notes[0], "box")) << e.notes[0];
+    // the single-name form, and a variable used inside #eval
+    EXPECT_EQ(setInText(c.path, "W 0.05;\nx #eval{ 2 * $W };\n#remove W\n", "W", "0.5", c.etc).text,
+              "W 0.5;\nx #eval{ 2 * $W };\n#remove W\n");
+    // not defined in this file (only named by the #remove): an error at the #remove
+    FatalError err = errorOf([&] { setInText(c.path, "dp 0.01;\n\n#remove (W dp)\n", "W", "0.02", c.etc); });
+    EXPECT_EQ(err.title(), "Cannot set");
+    EXPECT_TRUE(contains(err.message(), "dropped by the #remove at " + c.path + ":3")) << err.message();
+    EXPECT_EQ(err.where().firstLine, 3);
     // an entry that is not removed, and a new one, are set as before
-    EXPECT_EQ(setInText(c.path, text, "dp", "0.02", c.etc).text, "W 0.05;\ndp 0.02;\nbox ($W $dp 1);\n\n#remove (W other)\n");
+    EXPECT_EQ(setInText(c.path, text, "dp", "0.02", c.etc).text,
+              "W 0.05;   // width\ndp 0.02;\nbox ($W $dp 1);\n\n#remove (W other)\n");
     EXPECT_TRUE(contains(setInText(c.path, text, "Wide", "1", c.etc).text, "Wide"));
 }
