@@ -83,6 +83,15 @@ void plot(const SamplerSetup& s, SamplerReport& r, const std::string& caseDir, s
                               "sphFsiFoam " + r.series.columns[refColumn], false});
         req.series.push_back({refData, 1, 2, 1, 1, s.reference.title, true});
     }
+    else if (s.hasMetric && !s.metric.column.empty())
+    {
+        // a scalar metric of one column (the plate's period of displacement_z): that column
+        const std::size_t c = columnIndex(s, r.series.columns, s.metric.column, "metric");
+        req.xLabel = "time [s]";
+        req.yLabel = r.series.columns[c];
+        req.title += ", " + r.metricType + ": " + metricText(r.metric);
+        req.series.push_back({r.dataFile, 1, int(c) + 2, 1, 1, r.series.columns[c], false});
+    }
     else
     {
         req.xLabel = "time [s]";

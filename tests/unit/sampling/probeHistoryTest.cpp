@@ -129,6 +129,20 @@ TEST_F(MovingFront, plotWithoutReferenceDrawsTheColumns)
     EXPECT_EQ(readFile(r[0].pngFile).substr(1, 3), "PNG");
 }
 
+// a scalar metric of one column without a reference curve: the plot draws that column alone
+TEST_F(MovingFront, plotOfAScalarMetricDrawsItsColumn)
+{
+    dict("tip { type particle; body gate; position (0.5 0 0); metric { type oscillationPeriod; column displacement_z; "
+         "period 1; } }");
+    const std::vector<SamplerReport> r = run(dir, {}, true);
+    ASSERT_EQ(r[0].pngFile, dir / "postProcessing/tip/tip.png");
+    EXPECT_EQ(readFile(r[0].pngFile).substr(1, 3), "PNG");
+    const std::string gp = readFile(dir / "postProcessing/tip/tip.gp");
+    EXPECT_NE(gp.find("title 'displacement_z'"), std::string::npos) << gp;
+    EXPECT_EQ(gp.find("'pressure'"), std::string::npos) << gp;
+    EXPECT_EQ(gp.find("'position_x'"), std::string::npos) << gp;
+}
+
 TEST_F(MovingFront, errorsAreClearAndLocated)
 {
     dict("front { type frnt; }");
