@@ -10,6 +10,7 @@
 // "Edit check failed" and no text.
 #pragma once
 #include "dictionary.H"
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,13 @@ TextEdit addInText(const std::string& path, const std::string& text, const std::
 // file:line where it is defined if that is not this file's text.
 TextEdit removeInText(const std::string& path, const std::string& text, const std::string& scopedKey,
                       const std::string& etcDir = "");
+
+// The dictionary of the file's text read as if its #remove directives spared
+// key (a variable they drop again, such as a tutorial's geometry parameter);
+// nothing when no #remove names key. -entry prints such a variable from it,
+// and setInText sets it where the text defines it.
+std::optional<Dictionary> readSparing(const std::string& path, const std::string& text, const std::string& key,
+                                      const std::string& etcDir = "");
 
 // The file's text, read as Dictionary::readFile reads it (a regular file of at most 16 MiB).
 std::string readFileText(const std::string& path);

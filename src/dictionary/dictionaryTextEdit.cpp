@@ -254,8 +254,7 @@ std::string withoutRemoveOf(std::string text, const std::string& word)
 TextEdit setRemovedVariable(const std::string& path, const std::string& text, const std::string& key,
                             const std::string& value, const std::string& etcDir, int removeLine)
 {
-    const std::string kept = withoutRemoveOf(text, key);
-    const Dictionary keptBefore = Dictionary::parseString(kept, path, etcDir);
+    const Dictionary keptBefore = Dictionary::parseString(withoutRemoveOf(text, key), path, etcDir);
     const Entry* existing = keptBefore.lookupScoped(key);
     if (!existing || !writtenIn(*existing, path))
         throw FatalError("Cannot set",
@@ -335,6 +334,13 @@ TextEdit setOrAdd(const std::string& path, const std::string& text, const std::s
     }
     throw failures.front();
 }
+}
+
+std::optional<Dictionary> readSparing(const std::string& path, const std::string& text, const std::string& key,
+                                      const std::string& etcDir)
+{
+    if (removeDirectivesNaming(text, key).empty()) return std::nullopt;
+    return Dictionary::parseString(withoutRemoveOf(text, key), path, etcDir);
 }
 
 std::string readFileText(const std::string& path) { return readDictionaryText(path, SourceLocation{path, 0, 0}); }

@@ -105,7 +105,12 @@ void run(const sph::ArgList& args, const std::string& file)
     }
     if (!key.empty())
     {
-        const sph::Entry& e = scopedEntry(d, key);
+        // a variable that a #remove drops again: its value above the #remove
+        const std::optional<sph::Dictionary> spared =
+            d.lookupScoped(key) ? std::nullopt : sph::readSparing(path, sph::readFileText(path), key);
+        const sph::Entry* kept = spared ? spared->lookupScoped(key) : nullptr;
+        if (kept) std::cerr << "note: '" << key << "' is dropped again by a #remove; its value above it:" << std::endl;
+        const sph::Entry& e = kept ? *kept : scopedEntry(d, key);
         const std::string value = sph::Dictionary::valueText(e);
         if (args.found("value")) std::cout << value << "\n";
         else if (e.isDict()) std::cout << e.keyword << "\n" << value << "\n";

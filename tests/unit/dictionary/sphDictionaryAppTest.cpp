@@ -115,6 +115,27 @@ TEST(SphDictionaryApp, setOnTheDamBreakBlockParticlesDictChangesOneLine)
     EXPECT_EQ(run(dir, "system/blockParticlesDict -entry domain/max -value").out, before);  // #eval works
 }
 
+// the rubber gate's width W, a geometry parameter that the file drops again
+// with #remove: -entry prints it (with a note), -set edits it where it is
+// defined and the entries above the #remove follow
+TEST(SphDictionaryApp, aVariableDroppedByRemoveIsPrintedAndSet)
+{
+    TempDir dir;
+    dir.write("system/blockParticlesDict", readText(SPH_SOURCE_DIR "/tutorials/rubberGate/system/blockParticlesDict"));
+    Result r = run(dir, "system/blockParticlesDict -entry W -value");
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.out, "0.05\n");
+    EXPECT_TRUE(contains(r.err, "'W' is dropped again by a #remove")) << r.err;
+    r = run(dir, "system/blockParticlesDict -entry W -set 0.01");
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(contains(r.err, "entries using 'W' changed with it: domain/max")) << r.err;
+    EXPECT_EQ(run(dir, "system/blockParticlesDict -entry W -value").out, "0.01\n");
+    EXPECT_EQ(run(dir, "system/blockParticlesDict -entry fluid/column/max -value").out, "(0.1 0.01 0.14)\n");
+    EXPECT_EQ(run(dir, "system/blockParticlesDict -keywords").out.find("W\n"), std::string::npos);  // still dropped
+    // a keyword that is neither an entry nor a dropped variable is still an error
+    EXPECT_EQ(run(dir, "system/blockParticlesDict -entry Width -value").code, 1);
+}
+
 TEST(SphDictionaryApp, errorsExitWithCodeOne)
 {
     TempDir dir;
