@@ -30,7 +30,8 @@ std::string gnuplotExecutable();
 // (its output is in the message), or leaves no non-empty PNG.
 void plotPng(const PlotRequest& request);
 
-// A gnuplot single-quoted string ('' stands for ').
+// A gnuplot single-quoted string ('' stands for '); a newline in s becomes a line
+// break (the string expression 'a'."\n".'b').
 std::string gnuplotQuoted(const std::string& s);
 
 // Runs gnuplot on a script file that draws png, with plotPng's checks and errors.

@@ -34,7 +34,8 @@ std::string gnuplotExecutable() { return SPH_GNUPLOT_EXECUTABLE; }
 std::string gnuplotQuoted(const std::string& s)
 {
     std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("''") : std::string(1, c);
+    for (char c : s)
+        q += c == '\'' ? std::string("''") : c == '\n' ? std::string("'.\"\\n\".'") : std::string(1, c);
     return q + "'";
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 
 namespace fs = std::filesystem;
 
@@ -63,6 +64,25 @@ std::string comparedWith(const SamplerSetup& s)
     return s.metric.referenceKeyword + " " + buf;
 }
 
+// The metric's "name value" pairs under the plot's name, in lines of at most
+// about 100 characters (a long line runs off the picture)
+std::string titleWithMetric(const std::string& title, const SamplerReport& r)
+{
+    std::istringstream words(metricText(r.metric));
+    std::string text = title, line = r.metricType + ":", name, value;
+    for (words >> name; words >> value; name.clear(), words >> name)
+    {
+        const std::string pair = name + " " + value;
+        if (line.size() + pair.size() > 100)
+        {
+            text += "\n" + line;
+            line.clear();
+        }
+        line += (line.empty() ? "" : " ") + pair;
+    }
+    return text + "\n" + line + (name.empty() ? "" : " " + name);
+}
+
 void plot(const SamplerSetup& s, SamplerReport& r, const std::string& caseDir, std::size_t refColumn)
 {
     PlotRequest req;
@@ -78,7 +98,7 @@ void plot(const SamplerSetup& s, SamplerReport& r, const std::string& caseDir, s
         writeTextFile(refData, text);
         req.xLabel = s.reference.xColumn + " = time * " + valueText(s.reference.xScale);
         req.yLabel = s.reference.yColumn + " = " + r.series.columns[refColumn] + " * " + valueText(s.reference.yScale);
-        if (r.hasMetric) req.title += ", " + r.metricType + ": " + metricText(r.metric);
+        if (r.hasMetric) req.title = titleWithMetric(req.title, r);
         req.series.push_back({r.dataFile, 1, int(refColumn) + 2, s.reference.xScale, s.reference.yScale,
                               "sphFsiFoam " + r.series.columns[refColumn], false});
         req.series.push_back({refData, 1, 2, 1, 1, s.reference.title, true});
@@ -89,14 +109,14 @@ void plot(const SamplerSetup& s, SamplerReport& r, const std::string& caseDir, s
         const std::size_t c = columnIndex(s, r.series.columns, s.metric.column, "metric");
         req.xLabel = "time [s]";
         req.yLabel = r.series.columns[c];
-        req.title += ", " + r.metricType + ": " + metricText(r.metric);
+        req.title = titleWithMetric(req.title, r);
         req.series.push_back({r.dataFile, 1, int(c) + 2, 1, 1, r.series.columns[c], false});
     }
     else
     {
         req.xLabel = "time [s]";
         req.yLabel = r.series.columns.size() == 1 ? r.series.columns[0] : "value";
-        if (r.hasMetric) req.title += ", " + r.metricType + ": " + metricText(r.metric);
+        if (r.hasMetric) req.title = titleWithMetric(req.title, r);
         for (std::size_t c = 0; c < r.series.columns.size(); ++c)
             req.series.push_back({r.dataFile, 1, int(c) + 2, 1, 1, r.series.columns[c], false});
     }

@@ -141,6 +141,8 @@ TEST_F(MovingFront, plotOfAScalarMetricDrawsItsColumn)
     EXPECT_NE(gp.find("title 'displacement_z'"), std::string::npos) << gp;
     EXPECT_EQ(gp.find("'pressure'"), std::string::npos) << gp;
     EXPECT_EQ(gp.find("'position_x'"), std::string::npos) << gp;
+    // the metric on its own line under the sampler's name (a gnuplot string expression)
+    EXPECT_NE(gp.find("set title 'tip (particle)'.\"\\n\".'oscillationPeriod: period "), std::string::npos) << gp;
 }
 
 TEST_F(MovingFront, errorsAreClearAndLocated)
