@@ -216,6 +216,26 @@ class StudyRuns(Scratch):
         with open(os.path.join(output, "study.md")) as f:
             self.assertIn("No metric column: no trade-off.", f.read())
 
+    def test_aVariableThatRemoveDropsIsSetWhereItIsDefined(self):
+        # a geometry parameter (as the tutorials' W): the entries that use it follow
+        case = os.path.join(self.dir, "case")
+        shutil.copytree(CASE, case)
+        blocks = os.path.join(case, "system", "blockParticlesDict")
+        with open(blocks) as f:
+            text = f.read()
+        text = text.replace("dp      0.025;", "dp      0.025;\nside    0.1;    // the column's length").replace(
+            "max (0.1 0.1 0.1);", "max ($side 0.1 0.1);") + "\n#remove side\n"
+        with open(blocks, "w") as f:
+            f.write(text)
+        path = self.study_dict('runs { short { "system/blockParticlesDict/side" 0.05; } }\n'
+                               'command "sphDictionary system/blockParticlesDict -entry fluid/column/max -value > max.txt";')
+        output = os.path.join(self.dir, "out")
+        rc, out, err = run_study(case, path, "-output", output)
+        self.assertEqual(rc, 0, out + err)
+        with open(os.path.join(output, "short", "max.txt")) as f:
+            self.assertEqual(f.read(), "(0.05 0.1 0.1)\n")
+        self.assertEqual(dictionary_value(blocks, "fluid/column/max"), "(0.1 0.1 0.1)")  # the case is untouched
+
 
 class BadStudies(Scratch):
     def assertStops(self, study, message, *options):
