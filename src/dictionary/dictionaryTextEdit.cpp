@@ -254,7 +254,7 @@ std::string withoutRemoveOf(std::string text, const std::string& word)
 TextEdit setRemovedVariable(const std::string& path, const std::string& text, const std::string& key,
                             const std::string& value, const std::string& etcDir, int removeLine)
 {
-    const Dictionary keptBefore = Dictionary::parseString(withoutRemoveOf(text, key), path, etcDir);
+    const Dictionary keptBefore = *readSparing(path, text, key, etcDir);
     const Entry* existing = keptBefore.lookupScoped(key);
     if (!existing || !writtenIn(*existing, path))
         throw FatalError("Cannot set",

@@ -88,6 +88,7 @@ void plot(const SamplerSetup& s, SamplerReport& r, const std::string& caseDir, s
     PlotRequest req;
     req.png = (fs::path(samplerOutputDir(caseDir, r.name)) / (r.name + ".png")).string();
     req.title = r.name + " (" + r.type + ")";
+    if (r.hasMetric) req.title = titleWithMetric(req.title, r);
     if (s.hasReference)
     {
         const std::string refData = (fs::path(samplerOutputDir(caseDir, r.name)) / (r.name + ".reference.dat")).string();
@@ -98,7 +99,6 @@ void plot(const SamplerSetup& s, SamplerReport& r, const std::string& caseDir, s
         writeTextFile(refData, text);
         req.xLabel = s.reference.xColumn + " = time * " + valueText(s.reference.xScale);
         req.yLabel = s.reference.yColumn + " = " + r.series.columns[refColumn] + " * " + valueText(s.reference.yScale);
-        if (r.hasMetric) req.title = titleWithMetric(req.title, r);
         req.series.push_back({r.dataFile, 1, int(refColumn) + 2, s.reference.xScale, s.reference.yScale,
                               "sphFsiFoam " + r.series.columns[refColumn], false});
         req.series.push_back({refData, 1, 2, 1, 1, s.reference.title, true});
@@ -109,14 +109,12 @@ void plot(const SamplerSetup& s, SamplerReport& r, const std::string& caseDir, s
         const std::size_t c = columnIndex(s, r.series.columns, s.metric.column, "metric");
         req.xLabel = "time [s]";
         req.yLabel = r.series.columns[c];
-        req.title = titleWithMetric(req.title, r);
         req.series.push_back({r.dataFile, 1, int(c) + 2, 1, 1, r.series.columns[c], false});
     }
     else
     {
         req.xLabel = "time [s]";
         req.yLabel = r.series.columns.size() == 1 ? r.series.columns[0] : "value";
-        if (r.hasMetric) req.title = titleWithMetric(req.title, r);
         for (std::size_t c = 0; c < r.series.columns.size(); ++c)
             req.series.push_back({r.dataFile, 1, int(c) + 2, 1, 1, r.series.columns[c], false});
     }
