@@ -1,5 +1,6 @@
 #include "bodySampler.H"
 #include "caseBodies.H"
+#include "solid/solidEnergy.H"
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -141,14 +142,9 @@ double BodySampler::strainEnergy(const SampledState& s) const
     for (std::size_t i = 0; i < body.count(); ++i)
     {
         if (valueAsDouble(body, 0, i) != body_) continue;
-        double SS = 0;
-        for (int k = 0; k < 6; ++k)
-        {
-            const double Sk = valueAsDouble(*S, k, i);
-            SS += (k < 3 ? 1 : 2) * Sk * Sk;
-        }
-        const double pi = valueAsDouble(p, 0, i);
-        energy += valueAsDouble(mass, 0, i) / valueAsDouble(rho, 0, i) * (SS / (4 * mu_) + pi * pi / (2 * K_));
+        const SymMat3T<double> Si(valueAsDouble(*S, 0, i), valueAsDouble(*S, 1, i), valueAsDouble(*S, 2, i),
+                                  valueAsDouble(*S, 3, i), valueAsDouble(*S, 4, i), valueAsDouble(*S, 5, i));
+        energy += elasticEnergy(valueAsDouble(mass, 0, i), valueAsDouble(rho, 0, i), Si, valueAsDouble(p, 0, i), mu_, K_);
     }
     return energy;
 }
@@ -165,17 +161,15 @@ std::vector<double> BodySampler::sample(const SampledState& s)
     {
         if (valueAsDouble(body, 0, i) != body_) continue;
         const double mi = valueAsDouble(mass, 0, i);
-        double v2 = 0;
         for (int k = 0; k < 3; ++k)
         {
-            const double x = valueAsDouble(pos, k, i), v = valueAsDouble(vel, k, i);
+            const double x = valueAsDouble(pos, k, i);
             c[k] += mi * x;
-            v2 += v * v;
             lo[k] = n ? std::min(lo[k], x) : x;
             hi[k] = n ? std::max(hi[k], x) : x;
         }
         m += mi;
-        ke += 0.5 * mi * v2;
+        ke += kineticEnergy(mi, Vec3T<double>(valueAsDouble(vel, 0, i), valueAsDouble(vel, 1, i), valueAsDouble(vel, 2, i)));
         ++n;
     }
     if (n == 0 || !(m > 0))

@@ -33,7 +33,8 @@ enum class FaultField : std::uint8_t
     speed,         // |v| above ParticleFault::speedLimit (a runaway)
     density,       // non-finite
     densityRange,  // a fluid density outside (densityLow, densityHigh)
-    pressure       // non-finite
+    pressure,      // non-finite
+    solidEnergy    // the solid's kinetic energy above the audit's bound (the fastest solid particle is named)
 };
 inline const char* faultFieldName(FaultField f)
 {
@@ -45,6 +46,7 @@ inline const char* faultFieldName(FaultField f)
         case FaultField::density: return "density";
         case FaultField::densityRange: return "density";
         case FaultField::pressure: return "pressure";
+        case FaultField::solidEnergy: return "solid energy";
     }
     return "unknown";
 }
@@ -62,6 +64,9 @@ struct ParticleFault
     double density = 0, pressure = 0;
     double speedLimit = 0;                  // |v| bound: 100 x the fastest wave speed (fluid c0, solid c_L)
     double densityLow = 0, densityHigh = 0;  // fluid density bounds: (0.5, 2) rho0
+    // the solid's energy audit (SphEngine::auditSolidEnergy): kinetic energy K,
+    // supplied energy E0 + W and the bound's factor (K <= factor (E0 + W))
+    double solidKineticEnergy = 0, solidSuppliedEnergy = 0, energyAuditFactor = 0;
 };
 
 // Particles removed because they left the domain box, by ParticleKind.
@@ -97,8 +102,10 @@ public:
     // every position, velocity, density and pressure is finite, |v| <= 100 c
     // (c the fastest wave speed: the fluid's c0 or a solid's longitudinal wave
     // speed) and a fluid density lies in (0.5, 2) rho0 (rho0 of the fluid
-    // material; the bounds are not applied without one). Box: the blockParticlesDict
-    // domain, closed, widened by 1e-3 dp.
+    // material; the bounds are not applied without one); with solid particles
+    // their kinetic energy is at most 2 times the energy they were given
+    // (SphEngine::auditSolidEnergy). Box: the blockParticlesDict domain,
+    // closed, widened by 1e-3 dp.
     virtual void step(double deltaT) = 0;
     // the time of the current state (for time-dependent loads, e.g. the ramp of
     // traction zones); step() advances it by deltaT. 0 unless set.

@@ -134,11 +134,8 @@ public:
     {
         const WendlandC2 kernel(real(settings_.h()));
         const real dp = real(settings_.dp);
-        const double ramp = settings_.tractionRampTime > 0 ? std::min(1.0, t / settings_.tractionRampTime) : 1.0;
-        const solidPasses::TractionLoad traction{
-            f.has(fieldName::tractionStress) ? f.template get<real>(fieldName::tractionStress) : nullptr,
-            f.count(), real(2 * double(dp) * double(dp) * ramp)};
-        const Vec3 g(real(settings_.gravity.x), real(settings_.gravity.y), real(settings_.gravity.z));
+        const solidPasses::TractionLoad traction = tractionLoad(f, t);
+        const Vec3 g = gravity();
         const solidPasses::HourglassView hourglass{
             HourglassControl{real(settings_.solid.hourglassAlpha)},
             f.template get<real>(fieldName::referencePosition),
@@ -156,6 +153,16 @@ public:
             real(settings_.solid.beta1), real(settings_.solid.beta2), g, traction, hourglass, dp, ax, ay, az, drho,
             solidPasses::TensorField{velocityGradient_.data(), count_}, correction};
         Exec::forEach(count_, pass);
+    }
+
+    // the energy audit's sums over the solid particles at time t (fluidForce:
+    // the water's force on them, nullptr without water)
+    solidPasses::SolidEnergySummary energy(DeviceFields<Exec>& f, double t, const real* fluidForce)
+    {
+        const solidPasses::SolidEnergyTerms terms{list_.data(), state(f), f.template get<real>(fieldName::pressure),
+                                                  table_, gravity(), tractionLoad(f, t), fluidForce, f.count()};
+        return Exec::transformReduce(count_, terms, solidPasses::SolidEnergySummary{},
+                                     solidPasses::CombineSolidEnergy{});
     }
 
     // after AdvanceHalfStep: S, strain and u (predictor or corrector + final)
@@ -258,6 +265,16 @@ private:
         offsets_.upload(net.offsets);
         partner_.upload(net.partner);
         indexOfSlot_.resize(slots);
+    }
+
+    Vec3 gravity() const { return Vec3(real(settings_.gravity.x), real(settings_.gravity.y), real(settings_.gravity.z)); }
+    // the traction zones' load at time t (with its ramp)
+    solidPasses::TractionLoad tractionLoad(DeviceFields<Exec>& f, double t)
+    {
+        const double dp = double(real(settings_.dp));
+        const double ramp = settings_.tractionRampTime > 0 ? std::min(1.0, t / settings_.tractionRampTime) : 1.0;
+        return {f.has(fieldName::tractionStress) ? f.template get<real>(fieldName::tractionStress) : nullptr, f.count(),
+                real(2 * dp * dp * ramp)};
     }
 
     // a per-slot tensor array (empty: a view with perSlot.c = nullptr)

@@ -28,6 +28,7 @@
 #include "solid/hourglassControl.H"
 #include "solid/kernelGradientCorrection.H"
 #include "solid/solidArtificialViscosity.H"
+#include "solid/solidEnergy.H"
 #include "solid/solidMomentum.H"
 #include "solid/solidPredictorCorrector.H"
 #include "solid/velocityGradient.H"
@@ -395,6 +396,62 @@ struct SolidEos
     {
         const std::size_t i = list[k];
         p[i] = materials.of(material[i]).pressure(rho[i]);
+    }
+};
+
+// The solid's energy audit after a step (a run-time check, not in the paper;
+// SphEngine::auditSolidEnergy): sums over the solid particles of the kinetic
+// and elastic energy (solid/solidEnergy.H), of the mass and of the power
+// v.(m g + f_traction + f_water) of the loads, and the fastest particle.
+struct SolidEnergySummary
+{
+    double kinetic = 0, elastic = 0, power = 0, mass = 0;
+    real fastestSpeed2 = -1;
+    std::uint32_t fastest = 0;  // particle index
+};
+
+struct CombineSolidEnergy
+{
+    SPH_HD SolidEnergySummary operator()(const SolidEnergySummary& a, const SolidEnergySummary& b) const
+    {
+        SolidEnergySummary r;
+        r.kinetic = a.kinetic + b.kinetic;
+        r.elastic = a.elastic + b.elastic;
+        r.power = a.power + b.power;
+        r.mass = a.mass + b.mass;
+        const bool first = a.fastestSpeed2 > b.fastestSpeed2 ||
+                           (a.fastestSpeed2 == b.fastestSpeed2 && a.fastest < b.fastest);
+        r.fastestSpeed2 = first ? a.fastestSpeed2 : b.fastestSpeed2;
+        r.fastest = first ? a.fastest : b.fastest;
+        return r;
+    }
+};
+
+struct SolidEnergyTerms
+{
+    const std::uint32_t* list;
+    SolidStateView s;
+    const real* p;
+    SolidMaterialTable materials;
+    Vec3 gravity;
+    TractionLoad traction;
+    const real* fluidForce;  // 3 n (eq. 24), nullptr without water
+    std::size_t n;
+    SPH_HD SolidEnergySummary operator()(std::size_t k) const
+    {
+        const std::size_t i = list[k];
+        const ElasticMaterial& mat = materials.of(s.material[i]);
+        const Vec3 v = s.velocity(i);
+        Vec3 load = gravity * s.mass[i] + traction.force(i);
+        if (fluidForce) load += Vec3(fluidForce[i], fluidForce[n + i], fluidForce[2 * n + i]);
+        SolidEnergySummary e;
+        e.kinetic = kineticEnergy(s.mass[i], v);
+        e.elastic = elasticEnergy(s.mass[i], s.rho[i], s.S.load(i), p[i], mat.mu, mat.K);
+        e.power = dot(v, load);
+        e.mass = s.mass[i];
+        e.fastestSpeed2 = dot(v, v);
+        e.fastest = std::uint32_t(i);
+        return e;
     }
 };
 }

@@ -230,7 +230,7 @@ std::string vectorText(const Vec3T<double>& v)
 // "particle id 7 (fluid, body 0) has a non-finite velocity (nan 0 1) at position (...)"
 std::string faultText(const ParticleFault& f)
 {
-    char buf[512];
+    char buf[1024];
     const std::string v = vectorText(f.velocity);
     switch (f.field)
     {
@@ -247,6 +247,15 @@ std::string faultText(const ParticleFault& f)
                           f.density, f.densityLow, f.densityHigh);
             break;
         case FaultField::pressure: std::snprintf(buf, sizeof buf, "a non-finite pressure %g", f.pressure); break;
+        case FaultField::solidEnergy:
+            std::snprintf(buf, sizeof buf,
+                          "the largest speed of the solid, velocity %s, |v| = %.6g m/s, while the solid's kinetic "
+                          "energy %.6g J is above %g times the energy it was given, %.6g J (its kinetic and elastic "
+                          "energy at the start and the work of gravity, traction zones and water since): the solid "
+                          "gains energy from nowhere, which a step above its stable limit does",
+                          v.c_str(), norm(f.velocity), f.solidKineticEnergy, f.energyAuditFactor,
+                          f.solidSuppliedEnergy);
+            break;
     }
     std::string body = f.body >= 0 ? ", body " + std::to_string(f.body) : std::string();
     return "particle id " + std::to_string(f.id) + " (" + particleKindName(f.kind) + body + ") has " + buf +
@@ -359,11 +368,13 @@ double adjustedDeltaT(const TimeControl& tc, const SolverSettings& s, double max
     return dt;
 }
 
-void printProgress(double t, long step, double dt, double wallPerStep, std::size_t particles, double remaining)
+void printProgress(double t, long step, double dt, double maxSpeed, double wallPerStep, std::size_t particles,
+                   double remaining)
 {
     const double rate = wallPerStep > 0 ? double(particles) / wallPerStep : 0;
-    std::printf("Time = %-12.6g step = %-8ld deltaT = %-10.4g wall/step = %8.3f ms  particle-steps/s = %9.3e"
-                "  ETA = %.0f s\n", t, step, dt, 1e3 * wallPerStep, rate, std::max(remaining, 0.0));
+    std::printf("Time = %-12.6g step = %-8ld deltaT = %-10.4g |v|max = %-10.4g wall/step = %8.3f ms  "
+                "particle-steps/s = %9.3e  ETA = %.0f s\n",
+                t, step, dt, maxSpeed, 1e3 * wallPerStep, rate, std::max(remaining, 0.0));
     std::fflush(stdout);
 }
 
@@ -504,7 +515,7 @@ void runSolver(const SolverOptions& options)
         {
             const double perStep = sincePrint / double(stepsSincePrint);
             const double stepsLeft = (tc.endTime - t) / dt;
-            printProgress(t, index, dt, perStep, engine->particleCount(), stepsLeft * perStep);
+            printProgress(t, index, dt, engine->maxSpeed(), perStep, engine->particleCount(), stepsLeft * perStep);
             if (removedSincePrint.total()) printRemoved(removedSincePrint, removedTotal);
             removedSincePrint = RemovedParticles{};
             lastPrint = Clock::now();

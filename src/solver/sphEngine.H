@@ -246,6 +246,7 @@ public:
             fields_.reorder(order);
         });
         if (solid_) timed("solidLists", [&] { solid_->afterSort(fields_); });
+        if (solid_ && !audit_.started) startSolidEnergyAudit();
         const MotionView m = motion();
         const StartView s = startView();
         const RateView r = rates();
@@ -289,14 +290,18 @@ public:
         else if (solid_) timed("fracture", [&] { solid_->finishStep(fields_); });
         time_ += deltaT;
         checked_ = false;
-        timed("healthCheck", [&] { checkHealth(); });
+        timed("healthCheck", [&] {
+            checkHealth();
+            if (solid_) auditSolidEnergy(deltaT);
+        });
     }
 
     std::optional<ParticleFault> fault() override
     {
         if (!checked_) checkHealth();
-        if (health_.fault == engineDetail::HealthSummary::noFault) return std::nullopt;
-        return describeFault(health_.fault);
+        if (health_.fault != engineDetail::HealthSummary::noFault) return describeFault(health_.fault);
+        if (audit_.fault != engineDetail::HealthSummary::noFault) return describeFault(audit_.fault);
+        return std::nullopt;
     }
 
     RemovedParticles takeRemoved() override
@@ -377,6 +382,43 @@ private:
         return v;
     }
 
+    // The solid's energy audit (a health rule for solids, not in the paper):
+    // the solid's kinetic energy K may not exceed energyAuditFactor times the
+    // energy it was given, E0 + W: its kinetic and elastic energy at the start
+    // and the work W = int P dt of the loads on it (gravity, traction zones,
+    // the water; P at the ends of each step, trapezoidal rule). A stable solid
+    // has K <= E0 + W (its elastic energy is >= 0, fracture and artificial
+    // viscosity dissipate); an unstable one (a step above the solid's limit)
+    // gains energy from nowhere, which a fracturing solid turns into
+    // fragments long before any speed runs away. K below the floor
+    // 1/2 M (1e-4 c_L)^2 (M the solid's mass) is not judged.
+    void startSolidEnergyAudit()
+    {
+        const solidPasses::SolidEnergySummary e = solid_->energy(fields_, time_, nullptr);
+        audit_.started = true;
+        audit_.supplied = e.kinetic + e.elastic;
+        audit_.power = e.power;
+        const double c = 1e-4 * settings_.maxSolidWaveSpeed();
+        audit_.floor = 0.5 * e.mass * c * c;
+    }
+
+    void auditSolidEnergy(double deltaT)
+    {
+        const solidPasses::SolidEnergySummary e =
+            solid_->energy(fields_, time_, coupled_ ? fields_.template get<real>(fieldName::fluidForce) : nullptr);
+        audit_.supplied += 0.5 * (audit_.power + e.power) * deltaT;
+        audit_.power = e.power;
+        audit_.kinetic = e.kinetic;
+        audit_.fault = engineDetail::HealthSummary::noFault;
+        if (e.kinetic > energyAuditFactor * audit_.supplied + audit_.floor)
+        {
+            const std::uint64_t id = fields_.has(fieldName::id)
+                                         ? std::uint64_t(valueAt(fields_.template get<std::int64_t>(fieldName::id), e.fastest))
+                                         : std::uint64_t(e.fastest);
+            audit_.fault = (id << 3) | std::uint64_t(FaultField::solidEnergy);
+        }
+    }
+
     // the host description of the particle a fault key names
     ParticleFault describeFault(std::uint64_t key)
     {
@@ -397,6 +439,9 @@ private:
         f.density = valueAt(m.rho, i);
         f.pressure = valueAt(fields_.template get<real>(fieldName::pressure), i);
         f.speedLimit = speedLimit_;
+        f.solidKineticEnergy = audit_.kinetic;
+        f.solidSuppliedEnergy = audit_.supplied;
+        f.energyAuditFactor = energyAuditFactor;
         f.densityLow = densityLow_;
         f.densityHigh = densityHigh_;
         return f;
@@ -638,5 +683,15 @@ private:
     int solidSubSteps_ = 1;                  // per half step, when sub-cycled
     DeviceArray<real, Exec> fluidForceAtN_;  // f^n in solid-list order, when sub-cycled
     double time_ = 0;                        // of the current state (traction ramp)
+    static constexpr double energyAuditFactor = 2;
+    struct SolidEnergyAudit
+    {
+        bool started = false;
+        double supplied = 0;  // E0 + W [J]
+        double power = 0;     // P of the loads at the current state [W]
+        double kinetic = 0;   // K of the current state [J]
+        double floor = 0;     // [J]
+        std::uint64_t fault = engineDetail::HealthSummary::noFault;
+    } audit_;
 };
 }

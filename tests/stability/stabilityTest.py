@@ -3,7 +3,7 @@
 cover, run with the executables of $SPH_BUILD_DIR/bin on copies of the
 coarse cases in cases/, judged by the figures of stabilityRun:
 
-    python3 stabilityTest.py [-v] [TankTimeStep|ThinWall|AllSpringsBroken|EmptyScene|Plate]
+    python3 stabilityTest.py [-v] [TankTimeStep|ThinWall|AllSpringsBroken|SolidAboveItsStep|EmptyScene|Plate]
 
 (Covered elsewhere, docs/stability.md cites them: a single particle and walls
 without fluid (TinyScene.*), particles leaving the domain (LeavingDomain.*),
@@ -141,6 +141,51 @@ class AllSpringsBroken(CaseRun):
         self.assertGreaterEqual(f["crackSample_fragments"], 10)
         self.assertEqual(f["plate_nonFinite"], 0)
         self.assertEqual(f["removed"], 0)
+
+
+class SolidAboveItsStep(CaseRun):
+    # the coarse crack plate: predicted acoustic limit 0.25 h / c_L = 1.969e-7 s
+    def run_at(self, delta_t):
+        """run_case of the crack plate at the fixed step delta_t"""
+        self.copy("crackPlate")
+        self.set("system/controlDict", "adjustTimeStep", "no")
+        self.set("system/controlDict", "allowDeltaTAboveLimit", "yes")
+        self.set("system/controlDict", "deltaT", delta_t)
+        return self.run_case()
+
+    def test_aFracturingPlateAboveItsStableStepStopsOnTheEnergyAudit(self):
+        # docs/stability.md: at 2.25x the limit the plate used to shatter into
+        # 115-224 fragments in a run that ended "ok"; the energy audit stops it
+        # when the plate's kinetic energy passes twice the energy it was given
+        # (at step 50 of 226 on the CPU), before the fragments fly
+        rc, log, f = self.run_at("4.4303e-7")
+        self.assertEqual(rc, 1, log)
+        m = re.search(r"FATAL ERROR: Unstable solution\s*\n\s*particle id ([0-9]+) \(solid, body 0\) has the largest "
+                      r"speed of the solid, .* while the solid's kinetic energy (\S+) J is above 2 times the energy it "
+                      r"was given, (\S+) J .*\[field solid energy\] at position \([^)]*\) after step ([0-9]+) "
+                      r"\(t = [0-9.e-]+\)\. This state was not written; the last good state is time (\S+) \(step", log)
+        self.assertIsNotNone(m, log)
+        kinetic, supplied, step = float(m.group(2)), float(m.group(3)), int(m.group(4))
+        self.assertGreater(kinetic, 2 * supplied)
+        self.assertLess(step, 100)
+        self.assertEqual(self.times()[-1], m.group(5))
+        self.assertNotIn("\nEnd\n", log)
+
+    def test_twiceThePredictedLimitRunsToTheEnd(self):
+        # 2x: the same crack as at the limit (docs/stability.md), no stop
+        rc, log, f = self.run_at("3.938e-7")
+        self.assertEqual(rc, 0, log)
+        self.assertIn("\nEnd\n", log)
+        # the step line's |v|max after step 1: a surface particle of the loaded
+        # faces starts at rest and gets a = 2 t dp^2 / (rho dp^3) from the
+        # traction t = 1 MPa (rho 2450, dp 2 mm), v = a deltaT = 0.1607 m/s
+        first = re.search(r"^Time = \S+ +step = 1 +deltaT = \S+ +\|v\|max = (\S+) ", log, re.M)
+        self.assertIsNotNone(first, log)
+        self.assertAlmostEqual(float(first.group(1)), 2 * 1e6 * 3.938e-7 / (2450 * 0.002), delta=0.002)
+        # the crack of the run at the limit (damaged fraction 0.069 there), not a shattered plate
+        self.assertGreater(f["crackSample_damagedFraction"], 0.03)
+        self.assertLess(f["crackSample_damagedFraction"], 0.1)
+        self.assertLessEqual(f["crackSample_fragments"], 2)
 
 
 class EmptyScene(CaseRun):

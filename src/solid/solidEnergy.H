@@ -1,0 +1,21 @@
+// Energies of one solid particle, for the energy diagnostics (not an equation
+// of the paper): the kinetic energy 1/2 m |v|^2 and the elastic energy of the
+// linear elastic material of section 3.2,
+//   V [ S:S / (4 mu) + p^2 / (2 K) ],  V = m / rho,
+// the deviatoric part S:S/(4 mu) and the volumetric part p^2/(2K) of the
+// strain energy density. Used by the solver's energy audit (solidPasses.H)
+// and by the body sampler of probeHistory.
+#pragma once
+#include "sphCore/hostDevice.H"
+#include "sphCore/mat3.H"
+
+namespace sph
+{
+template <class T> SPH_HD SPH_INLINE T kineticEnergy(T mass, const Vec3T<T>& v) { return T(0.5) * mass * dot(v, v); }
+
+template <class T>
+SPH_HD SPH_INLINE T elasticEnergy(T mass, T rho, const SymMat3T<T>& S, T p, T mu, T K)
+{
+    return mass / rho * (doubleDot(S, S) / (T(4) * mu) + p * p / (T(2) * K));
+}
+}
