@@ -252,7 +252,8 @@ std::string faultText(const ParticleFault& f)
                           "the largest speed of the solid, velocity %s, |v| = %.6g m/s, while the solid's kinetic "
                           "energy %.6g J is above %g times the energy it was given, %.6g J (its kinetic and elastic "
                           "energy at the start and the work of gravity, traction zones and water since): the solid "
-                          "gains energy from nowhere, which a step above its stable limit does",
+                          "gains energy from nowhere, as an unstable solid does (a step above its stable limit "
+                          "is one cause)",
                           v.c_str(), norm(f.velocity), f.solidKineticEnergy, f.energyAuditFactor,
                           f.solidSuppliedEnergy);
             break;
