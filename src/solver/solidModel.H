@@ -156,13 +156,23 @@ public:
     }
 
     // the energy audit's sums over the solid particles at time t (fluidForce:
-    // the water's force on them, nullptr without water)
-    solidPasses::SolidEnergySummary energy(DeviceFields<Exec>& f, double t, const real* fluidForce)
+    // the water's force on them, nullptr without water; atStart: also the
+    // elastic energy and the mass)
+    solidPasses::SolidEnergySummary energy(DeviceFields<Exec>& f, double t, const real* fluidForce, bool atStart)
     {
         const solidPasses::SolidEnergyTerms terms{list_.data(), state(f), f.template get<real>(fieldName::pressure),
-                                                  table_, gravity(), tractionLoad(f, t), fluidForce, f.count()};
+                                                  table_, gravity(), tractionLoad(f, t), fluidForce, f.count(),
+                                                  atStart};
         return Exec::transformReduce(count_, terms, solidPasses::SolidEnergySummary{},
                                      solidPasses::CombineSolidEnergy{});
+    }
+
+    // the particle index of the fastest solid particle
+    std::size_t fastest(DeviceFields<Exec>& f)
+    {
+        return Exec::transformReduce(count_, solidPasses::SolidSpeed{list_.data(), state(f)},
+                                     solidPasses::FastestParticle{}, solidPasses::FasterOf{})
+            .index;
     }
 
     // after AdvanceHalfStep: S, strain and u (predictor or corrector + final)

@@ -399,31 +399,21 @@ struct SolidEos
     }
 };
 
-// The solid's energy audit after a step (a run-time check, not in the paper;
+// The solid's energy audit (a run-time check, not in the paper;
 // SphEngine::auditSolidEnergy): sums over the solid particles of the kinetic
-// and elastic energy (solid/solidEnergy.H), of the mass and of the power
-// v.(m g + f_traction + f_water) of the loads, and the fastest particle.
+// energy and of the power v.(m g + f_traction + f_water) of the loads after
+// every step; at the start also of the elastic energy (solid/solidEnergy.H)
+// and of the mass.
 struct SolidEnergySummary
 {
-    double kinetic = 0, elastic = 0, power = 0, mass = 0;
-    real fastestSpeed2 = -1;
-    std::uint32_t fastest = 0;  // particle index
+    double kinetic = 0, power = 0, elastic = 0, mass = 0;
 };
 
 struct CombineSolidEnergy
 {
     SPH_HD SolidEnergySummary operator()(const SolidEnergySummary& a, const SolidEnergySummary& b) const
     {
-        SolidEnergySummary r;
-        r.kinetic = a.kinetic + b.kinetic;
-        r.elastic = a.elastic + b.elastic;
-        r.power = a.power + b.power;
-        r.mass = a.mass + b.mass;
-        const bool first = a.fastestSpeed2 > b.fastestSpeed2 ||
-                           (a.fastestSpeed2 == b.fastestSpeed2 && a.fastest < b.fastest);
-        r.fastestSpeed2 = first ? a.fastestSpeed2 : b.fastestSpeed2;
-        r.fastest = first ? a.fastest : b.fastest;
-        return r;
+        return {a.kinetic + b.kinetic, a.power + b.power, a.elastic + b.elastic, a.mass + b.mass};
     }
 };
 
@@ -437,21 +427,51 @@ struct SolidEnergyTerms
     TractionLoad traction;
     const real* fluidForce;  // 3 n (eq. 24), nullptr without water
     std::size_t n;
+    bool atStart;            // also the elastic energy and the mass
     SPH_HD SolidEnergySummary operator()(std::size_t k) const
     {
         const std::size_t i = list[k];
-        const ElasticMaterial& mat = materials.of(s.material[i]);
         const Vec3 v = s.velocity(i);
         Vec3 load = gravity * s.mass[i] + traction.force(i);
         if (fluidForce) load += Vec3(fluidForce[i], fluidForce[n + i], fluidForce[2 * n + i]);
         SolidEnergySummary e;
         e.kinetic = kineticEnergy(s.mass[i], v);
-        e.elastic = elasticEnergy(s.mass[i], s.rho[i], s.S.load(i), p[i], mat.mu, mat.K);
         e.power = dot(v, load);
-        e.mass = s.mass[i];
-        e.fastestSpeed2 = dot(v, v);
-        e.fastest = std::uint32_t(i);
+        if (atStart)
+        {
+            const ElasticMaterial& mat = materials.of(s.material[i]);
+            e.elastic = elasticEnergy(s.mass[i], s.rho[i], s.S.load(i), p[i], mat.mu, mat.K);
+            e.mass = s.mass[i];
+        }
         return e;
+    }
+};
+
+// The fastest solid particle (the one an audit fault names; the lowest index
+// of equal speeds): |v|^2 and its particle index.
+struct FastestParticle
+{
+    real speed2 = -1;
+    std::uint32_t index = 0;
+};
+
+struct FasterOf
+{
+    SPH_HD FastestParticle operator()(const FastestParticle& a, const FastestParticle& b) const
+    {
+        return a.speed2 > b.speed2 || (a.speed2 == b.speed2 && a.index < b.index) ? a : b;
+    }
+};
+
+struct SolidSpeed
+{
+    const std::uint32_t* list;
+    SolidStateView s;
+    SPH_HD FastestParticle operator()(std::size_t k) const
+    {
+        const std::size_t i = list[k];
+        const Vec3 v = s.velocity(i);
+        return {dot(v, v), std::uint32_t(i)};
     }
 };
 }

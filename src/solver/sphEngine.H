@@ -394,7 +394,7 @@ private:
     // 1/2 M (1e-4 c_L)^2 (M the solid's mass) is not judged.
     void startSolidEnergyAudit()
     {
-        const solidPasses::SolidEnergySummary e = solid_->energy(fields_, time_, nullptr);
+        const solidPasses::SolidEnergySummary e = solid_->energy(fields_, time_, nullptr, true);
         audit_.started = true;
         audit_.supplied = e.kinetic + e.elastic;
         audit_.power = e.power;
@@ -405,16 +405,17 @@ private:
     void auditSolidEnergy(double deltaT)
     {
         const solidPasses::SolidEnergySummary e =
-            solid_->energy(fields_, time_, coupled_ ? fields_.template get<real>(fieldName::fluidForce) : nullptr);
+            solid_->energy(fields_, time_, coupled_ ? fields_.template get<real>(fieldName::fluidForce) : nullptr, false);
         audit_.supplied += 0.5 * (audit_.power + e.power) * deltaT;
         audit_.power = e.power;
         audit_.kinetic = e.kinetic;
         audit_.fault = engineDetail::HealthSummary::noFault;
         if (e.kinetic > energyAuditFactor * audit_.supplied + audit_.floor)
         {
+            const std::size_t i = solid_->fastest(fields_);
             const std::uint64_t id = fields_.has(fieldName::id)
-                                         ? std::uint64_t(valueAt(fields_.template get<std::int64_t>(fieldName::id), e.fastest))
-                                         : std::uint64_t(e.fastest);
+                                         ? std::uint64_t(valueAt(fields_.template get<std::int64_t>(fieldName::id), i))
+                                         : std::uint64_t(i);
             audit_.fault = (id << 3) | std::uint64_t(FaultField::solidEnergy);
         }
     }
