@@ -7,6 +7,17 @@
 // bit for bit, so both break in the same step, with no race: each particle
 // writes only its own mask.
 // Vector fields are component arrays (component k of particle i at [k*n + i]).
+//
+// Fragments (not in the paper): a particle left with fewer intact springs
+// than the corner of an intact lattice block has (minIntactSprings) has no
+// meaningful corrected gradient, so the solid's sums give it no forces
+// (solver/solidPasses.H). Its remaining springs must then go too, at both
+// ends: otherwise a partner still sums the frozen stress of the force-free
+// particle through their spring and gets a force with no reaction, an
+// energy source at every crack face. DetachFragments, run after
+// BreakSprings, breaks every spring of such a particle (both ends decide
+// from the same damage values, so both break in the same step), and
+// DamageOfMasks then writes the damage of the final masks.
 #pragma once
 #include "fracture/springFailure.H"
 #include "fracture/springNetworkView.H"
@@ -39,6 +50,42 @@ struct BreakSprings
         });
         brokenMask[i] = std::int32_t(mask);
         damageOut[i] = damageOfMask(mask, springs.springCount(i));
+    }
+};
+
+struct DetachFragments
+{
+    SpringNetworkView springs;
+    std::int32_t* brokenMask;  // the same array as springs.brokenMask, updated in place
+    const real* damage;        // D written by BreakSprings (read only here)
+
+    // a particle that lost springs and has fewer than minIntactSprings left;
+    // one that never had more (a degenerate structure) is left as it is
+    SPH_HD bool fragment(std::size_t i) const
+    {
+        const int count = springs.springCount(i);
+        const int intact = intactSpringsOfDamage(damage[i], count);
+        return intact < count && intact < minIntactSprings;
+    }
+
+    SPH_HD void operator()(std::size_t i) const
+    {
+        const bool self = fragment(i);
+        std::uint32_t mask = std::uint32_t(brokenMask[i]);
+        springs.forEachSpring(i, [&](std::size_t j, int k, bool present) {
+            if (self || (present && fragment(j))) mask |= 1u << k;
+        });
+        brokenMask[i] = std::int32_t(mask);
+    }
+};
+
+struct DamageOfMasks
+{
+    SpringNetworkView springs;
+    real* damageOut;
+    SPH_HD void operator()(std::size_t i) const
+    {
+        damageOut[i] = damageOfMask(std::uint32_t(springs.brokenMask[i]), springs.springCount(i));
     }
 };
 }

@@ -36,4 +36,15 @@ SPH_HD SPH_INLINE real damageOfMask(std::uint32_t brokenMask, int springs)
 {
     return springs > 0 ? real(bitCount(brokenMask)) / real(springs) : real(0);
 }
+
+// Fewer intact springs than the corner particle of an intact lattice block
+// has: no meaningful corrected gradient (solver/solidPasses.H), a fragment
+// (breakSprings.H, DetachFragments)
+inline constexpr int minIntactSprings = 7;
+
+// intact springs of a particle of damage D = broken / springs
+SPH_HD SPH_INLINE int intactSpringsOfDamage(real damage, int springs)
+{
+    return springs - int(damage * real(springs) + real(0.5));
+}
 }

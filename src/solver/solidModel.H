@@ -69,6 +69,21 @@ struct BreakSpringsOverList
         u(i);
     }
 };
+
+// Update(i) on the solid particles of fracturing materials only
+template <class Update>
+struct OnFracturingSolids
+{
+    const std::uint32_t* list;
+    const std::int32_t* material;
+    solidPasses::SolidMaterialTable materials;
+    Update update;
+    SPH_HD void operator()(std::size_t k) const
+    {
+        const std::size_t i = list[k];
+        if (materials.failureStrain[material[i]] > real(0)) update(i);
+    }
+};
 }
 
 template <class Exec>
@@ -195,16 +210,23 @@ public:
         updatePressure(f);
     }
 
-    // with fracture: springs whose strain reached the failure strain break
+    // with fracture: springs whose strain reached the failure strain break,
+    // then those of particles left as fragments (fracture/breakSprings.H)
     void breakSprings(DeviceFields<Exec>& f)
     {
         if (!fracture_) return;
+        const SpringNetworkView network = springs(f);
+        std::int32_t* mask = f.template get<std::int32_t>(fieldName::brokenSpringMask);
+        real* damage = f.template get<real>(fieldName::damage);
+        const std::int32_t* material = f.template get<std::int32_t>(fieldName::material);
         const BreakSprings update{f.count(), f.template get<real>(fieldName::referencePosition),
-                                  f.template get<real>(fieldName::displacement), springs(f),
-                                  f.template get<std::int32_t>(fieldName::brokenSpringMask),
-                                  f.template get<real>(fieldName::damage), SpringFailure{0}};
-        Exec::forEach(count_, solidDetail::BreakSpringsOverList{
-                                  list_.data(), f.template get<std::int32_t>(fieldName::material), table_, update});
+                                  f.template get<real>(fieldName::displacement), network, mask, damage,
+                                  SpringFailure{0}};
+        Exec::forEach(count_, solidDetail::BreakSpringsOverList{list_.data(), material, table_, update});
+        Exec::forEach(count_, solidDetail::OnFracturingSolids<DetachFragments>{list_.data(), material, table_,
+                                                                              {network, mask, damage}});
+        Exec::forEach(count_, solidDetail::OnFracturingSolids<DamageOfMasks>{list_.data(), material, table_,
+                                                                            {network, damage}});
     }
 
     void updatePressure(DeviceFields<Exec>& f)

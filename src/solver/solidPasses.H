@@ -20,6 +20,7 @@
 // AdvanceSolid then advances S (Jaumann rate, eq. 16), the strain and, with
 // fracture, the displacement u with the predictor-corrector of Algorithm 1.
 #pragma once
+#include "fracture/springFailure.H"
 #include "fracture/springNetworkView.H"
 #include "integration/predictorCorrector.H"
 #include "solid/artificialPressure.H"
@@ -182,17 +183,15 @@ struct SolidDeformationGradient
     }
 };
 
-// the springs of a corner particle of an intact lattice block
-inline constexpr int minIntactSprings = 7;
-
 // B_i = A_i^-1 of eq. (20) over the intact springs of i (f_ij = 0 drops a
 // spring from every sum); false, and B = 0, for a particle with fewer intact
-// springs than a cube corner has or whose springs no longer span 3D (a
-// fragment of a few particles, a ligament at a crack face): it has no
-// meaningful corrected gradient. With 1-3 springs left the crack-branching
+// springs than a cube corner has (minIntactSprings) or whose springs no longer
+// span 3D (a fragment of a few particles, a ligament at a crack face): it has
+// no meaningful corrected gradient. With 1-3 springs left the crack-branching
 // plate (dp = 0.5 mm) got densities of 0.3-2.6 rho0 and runaway speeds, so
 // such a particle feels no solid forces (it moves on as a free fragment) and
-// keeps its density.
+// keeps its density; with fracture its springs are broken at both ends
+// (fracture/breakSprings.H, DetachFragments).
 template <class Springs>
 SPH_HD SPH_INLINE bool springCorrection(const SolidStateView& s, const Springs& springs, const WendlandC2& kernel,
                                         std::size_t i, Mat3& B)

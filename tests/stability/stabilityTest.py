@@ -128,8 +128,11 @@ class ThinWall(CaseRun):
 class AllSpringsBroken(CaseRun):
     def test_aPlateWhoseSpringsBreakAtOnceRunsWithFiniteFields(self):
         # failure strain 1e-9: the springs break under the first strains; the
-        # plate falls apart into fragments and free particles (damage 1) and
-        # the run ends with finite energies (the stress enters the strain energy)
+        # plate falls apart into free particles (damage 1) and the run ends with
+        # finite energies (the stress enters the strain energy). Since particles
+        # left with fewer than 7 springs detach (fracture/breakSprings.H), 76 %
+        # of the particles are damaged at 40 us and the free ones are debris,
+        # not pieces: one piece is left (85 % and more than 10 pieces before)
         self.copy("crackPlate")
         self.set("constant/physicalProperties", "materials/glass/failureStrain", "1e-9")
         self.set("system/controlDict", "endTime", "4e-5")
@@ -137,8 +140,8 @@ class AllSpringsBroken(CaseRun):
         self.assertEqual(rc, 0, log)
         self.assertEqual(f["crackSample_maxDamage"], 1)
         self.assertGreater(f["crackSample_meanDamage"], 0.5)
-        self.assertGreater(f["crackSample_damagedFraction"], 0.8)
-        self.assertGreaterEqual(f["crackSample_fragments"], 10)
+        self.assertGreater(f["crackSample_damagedFraction"], 0.7)
+        self.assertGreaterEqual(f["crackSample_fragments"], 1)
         self.assertEqual(f["plate_nonFinite"], 0)
         self.assertEqual(f["removed"], 0)
 

@@ -112,3 +112,66 @@ TEST(BreakSprings, RemovedPartnerBreaksTheSpring)
     EXPECT_TRUE(s.broken(0, 0));
     EXPECT_EQ(D[0], real(1));
 }
+
+// A 3x3x3 block: the corner particle 0 has 7 springs. Once one of them
+// breaks it is a fragment (6 < minIntactSprings): DetachFragments breaks all
+// its springs at both ends, and its partners' damage counts them; a particle
+// that keeps 7 or more is left alone, and so is one that never had more.
+TEST(DetachFragments, ParticleBelowTheMinimumLosesAllItsSpringsAtBothEnds)
+{
+    const double dp = 1e-3;
+    const std::size_t side = 3, n = side * side * side;
+    std::vector<real> X(3 * n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        X[i] = real(dp * double(i % side));
+        X[n + i] = real(dp * double(i / side % side));
+        X[2 * n + i] = real(dp * double(i / (side * side)));
+    }
+    SlotNetwork s(buildPseudoSpringNetwork(n, X.data(), X.data() + n, X.data() + 2 * n, nullptr, 1.8 * dp));
+    ASSERT_EQ(s.view().springCount(0), minIntactSprings);
+    ASSERT_EQ(s.view().springCount(13), 26);  // the centre
+    const auto rankOf = [&](std::size_t i, std::size_t j) {
+        for (std::int32_t k = s.net.offsets[i]; k < s.net.offsets[i + 1]; ++k)
+            if (std::size_t(s.net.partner[std::size_t(k)]) == j) return int(k - s.net.offsets[i]);
+        return -1;
+    };
+    const auto breakPair = [&](std::size_t i, std::size_t j) {
+        s.mask[i] |= std::int32_t(1u << rankOf(i, j));
+        s.mask[j] |= std::int32_t(1u << rankOf(j, i));
+    };
+    breakPair(0, 1);   // corner 0 keeps 6: a fragment
+    breakPair(2, 5);   // corner 2 keeps 6 as well
+    breakPair(4, 13);  // face centre 4 keeps 16: not a fragment
+    std::vector<real> D(n);
+    const DamageOfMasks damage{s.view(), D.data()};
+    for (std::size_t i = 0; i < n; ++i) damage(i);
+    const DetachFragments detach{s.view(), s.mask.data(), D.data()};
+    for (std::size_t i = 0; i < n; ++i) detach(i);
+    for (std::size_t i = 0; i < n; ++i) damage(i);
+
+    EXPECT_EQ(D[0], real(1));
+    EXPECT_EQ(D[2], real(1));
+    for (std::size_t corner : {std::size_t(0), std::size_t(2)})
+        for (std::int32_t k = s.net.offsets[corner]; k < s.net.offsets[corner + 1]; ++k)
+        {
+            const std::size_t j = std::size_t(s.net.partner[std::size_t(k)]);
+            EXPECT_TRUE(s.broken(j, rankOf(j, corner))) << corner << "-" << j;
+        }
+    // particle 1 (an edge middle, 11 springs) lost those to both corners
+    EXPECT_EQ(D[1], real(2) / real(11));
+    // the face centre 4 (17 springs) lost those to the centre and to both
+    // corners (1.41 dp away) and keeps 14; the centre lost 4 and both corners
+    EXPECT_EQ(D[4], real(3) / real(17));
+    EXPECT_EQ(D[13], real(3) / real(26));
+    EXPECT_EQ(D[5], real(1) / real(11));  // (2,1,0): only its spring to corner 2
+
+    // a particle that never had minIntactSprings springs is no fragment
+    SlotNetwork pair(buildPseudoSpringNetwork(2, X.data(), X.data() + n, X.data() + 2 * n, nullptr, 1.5 * dp));
+    std::vector<real> Dpair(2, 0);
+    const DetachFragments detachPair{pair.view(), pair.mask.data(), Dpair.data()};
+    detachPair(0);
+    detachPair(1);
+    EXPECT_FALSE(pair.broken(0, 0));
+    EXPECT_FALSE(pair.broken(1, 0));
+}

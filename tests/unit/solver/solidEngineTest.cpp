@@ -432,6 +432,28 @@ struct ExtensionScene
         const int i = int(id) / (ny * nz);
         return (i > 0) + (i < nx - 1);
     }
+    // a corner has 7 springs; after its axial one breaks it is a fragment
+    // (fracture/breakSprings.H) and loses the other 6 as well
+    static bool corner(int i, int j, int k) { return (i % (nx - 1) == 0) && (j % (ny - 1) == 0) && (k % (nz - 1) == 0); }
+    // the springs broken once the axial strain reaches the failure strain:
+    // the axial ones, every spring of a corner, and the springs to corners
+    static int brokenSprings(std::size_t id)
+    {
+        const int i = int(id) / (ny * nz), j = (int(id) / nz) % ny, k = int(id) % nz;
+        if (corner(i, j, k)) return springs(id);
+        int toCorners = 0;
+        for (int di = -1; di <= 1; ++di)
+            for (int dj = -1; dj <= 1; ++dj)
+                for (int dk = -1; dk <= 1; ++dk)
+                {
+                    const int a = i + di, b = j + dj, c = k + dk;
+                    const bool axial = dj == 0 && dk == 0;
+                    if ((di || dj || dk) && !axial && a >= 0 && a < nx && b >= 0 && b < ny && c >= 0 && c < nz &&
+                        corner(a, b, c))
+                        ++toCorners;
+                }
+        return axialSprings(id) + toCorners;
+    }
 };
 
 int brokenCount(const ParticleFields& f, std::size_t i)
@@ -441,7 +463,8 @@ int brokenCount(const ParticleFields& f, std::size_t i)
 }
 
 // 5a. Brittle failure (section 3.3) in the engine: the axial springs break in
-// the first step their strain reaches the failure strain, the damage is the
+// the first step their strain reaches the failure strain (and the corners,
+// left with 6 springs, detach as fragments), the damage is the
 // broken fraction of each particle's springs, and a broken spring stays broken
 // when the motion is reversed and the spring goes into compression.
 TEST(SolidEngineFracture, SpringsBreakAtTheFailureStrainAndStayBroken)
@@ -471,9 +494,9 @@ TEST(SolidEngineFracture, SpringsBreakAtTheFailureStrainAndStayBroken)
     EXPECT_LT(maxAxialStrain, ExtensionScene::failureStrain);
     for (std::size_t i = 0; i < at.count(); ++i)
     {
-        EXPECT_EQ(brokenCount(at, i), ExtensionScene::axialSprings(i)) << "particle " << i;
+        EXPECT_EQ(brokenCount(at, i), ExtensionScene::brokenSprings(i)) << "particle " << i;
         EXPECT_NEAR(at.get<real>(fieldName::damage)[i],
-                    double(ExtensionScene::axialSprings(i)) / ExtensionScene::springs(i), 1e-6)
+                    double(ExtensionScene::brokenSprings(i)) / ExtensionScene::springs(i), 1e-6)
             << "particle " << i;
     }
     // reverse the motion: every spring shortens, the axial ones to -failureStrain
