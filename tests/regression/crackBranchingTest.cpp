@@ -50,7 +50,7 @@ TEST(CrackBranching, CoarsePlateCracksAtTheNotchTip)
     const RunResult s = runOnCase(SPH_CRACKSAMPLE_EXE, c);
     ASSERT_EQ(s.exitCode, 0) << s.output;
 
-    // measured: initiation at 20 us (the paper: 22 us at dp = 0.5 mm, 14 us at 0.25 mm)
+    // measured: initiation at 14 us (2026-12-15; the paper: 22 us at dp = 0.5 mm, 14 us at 0.25 mm)
     const auto summary = readSummary(c + "/postProcessing/crackSample/0/crackSample.summary");
     ASSERT_TRUE(summary.count("initiationTime")) << s.output;
     ASSERT_NE(summary.at("initiationTime"), "none") << s.output;
@@ -75,7 +75,7 @@ TEST(CrackBranching, CoarsePlateCracksAtTheNotchTip)
     std::printf("40 us: %zu of %zu particles damaged, %zu within 4 dp of the notch line, %zu ahead of its tip\n",
                 damaged, n, nearLine, ahead);
     EXPECT_GT(damaged, 20u);
-    EXPECT_LT(double(damaged) / double(n), 0.03);          // measured 1.2%
+    EXPECT_LT(double(damaged) / double(n), 0.03);          // measured 1.1 % (174 particles)
     EXPECT_GT(double(nearLine) / double(damaged), 0.8);
     EXPECT_GT(double(ahead) / double(damaged), 0.9);
     std::filesystem::remove_all(c);
