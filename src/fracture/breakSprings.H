@@ -2,7 +2,8 @@
 // particles of fracturing materials: particle i evaluates the strain of each
 // of its springs (springStrain.H) from reference positions X and displacements
 // u, breaks those at or above the failure strain (springFailure.H) in its own
-// broken-spring mask and writes its damage D_i. A spring whose partner left
+// broken-spring mask and writes its damage D_i (final unless fragments
+// detach, below). A spring whose partner left
 // the domain counts as broken. Both ends of a spring compute the same strain
 // bit for bit, so both break in the same step, with no race: each particle
 // writes only its own mask.
@@ -17,7 +18,10 @@
 // energy source at every crack face. DetachFragments, run after
 // BreakSprings, breaks every spring of such a particle (both ends decide
 // from the same damage values, so both break in the same step), and
-// DamageOfMasks then writes the damage of the final masks.
+// DamageOfMasks then writes the damage of the new masks. A partner may drop
+// below the minimum in turn, so the two passes repeat while PendingFragment
+// counts a fragment that still has an intact spring; each round breaks all
+// springs of those, so the rounds end (most steps need none).
 #pragma once
 #include "fracture/springFailure.H"
 #include "fracture/springNetworkView.H"
@@ -79,6 +83,21 @@ struct DetachFragments
     }
 };
 
+// 1 for a fragment that still has intact springs (another round is due)
+struct PendingFragment
+{
+    DetachFragments detach;
+    SPH_HD int operator()(std::size_t i) const
+    {
+        return detach.fragment(i) && intactSpringsOfDamage(detach.damage[i], detach.springs.springCount(i)) > 0;
+    }
+};
+
+struct AddCounts
+{
+    SPH_HD int operator()(int a, int b) const { return a + b; }
+};
+
 struct DamageOfMasks
 {
     SpringNetworkView springs;
@@ -88,4 +107,21 @@ struct DamageOfMasks
         damageOut[i] = damageOfMask(std::uint32_t(springs.brokenMask[i]), springs.springCount(i));
     }
 };
+
+// Rounds of DetachFragments and DamageOfMasks over n particles while a
+// fragment keeps an intact spring (one reduction per round and one to
+// stop); over(f) gives the functor Exec launches for the per-particle f
+// (e.g. f on the k-th particle of a list). Returns the rounds made.
+template <class Exec, class Over>
+int detachFragments(std::size_t n, const Over& over, const DetachFragments& detach, const DamageOfMasks& damage)
+{
+    int rounds = 0;
+    while (Exec::transformReduce(n, over(PendingFragment{detach}), 0, AddCounts{}) > 0)
+    {
+        Exec::forEach(n, over(detach));
+        Exec::forEach(n, over(damage));
+        ++rounds;
+    }
+    return rounds;
+}
 }

@@ -70,7 +70,8 @@ struct BreakSpringsOverList
     }
 };
 
-// Update(i) on the solid particles of fracturing materials only
+// Update(i) on the solid particles of fracturing materials only (a value
+// initialised R() for the others when Update returns one)
 template <class Update>
 struct OnFracturingSolids
 {
@@ -78,10 +79,12 @@ struct OnFracturingSolids
     const std::int32_t* material;
     solidPasses::SolidMaterialTable materials;
     Update update;
-    SPH_HD void operator()(std::size_t k) const
+    SPH_HD auto operator()(std::size_t k) const
     {
         const std::size_t i = list[k];
-        if (materials.failureStrain[material[i]] > real(0)) update(i);
+        using R = decltype(update(i));
+        if (materials.failureStrain[material[i]] > real(0)) return update(i);
+        return R();
     }
 };
 }
@@ -223,10 +226,12 @@ public:
                                   f.template get<real>(fieldName::displacement), network, mask, damage,
                                   SpringFailure{0}};
         Exec::forEach(count_, solidDetail::BreakSpringsOverList{list_.data(), material, table_, update});
-        Exec::forEach(count_, solidDetail::OnFracturingSolids<DetachFragments>{list_.data(), material, table_,
-                                                                              {network, mask, damage}});
-        Exec::forEach(count_, solidDetail::OnFracturingSolids<DamageOfMasks>{list_.data(), material, table_,
-                                                                            {network, damage}});
+        const auto overList = [&](auto particleUpdate) {
+            return solidDetail::OnFracturingSolids<decltype(particleUpdate)>{list_.data(), material, table_,
+                                                                             particleUpdate};
+        };
+        detachFragments<Exec>(count_, overList, DetachFragments{network, mask, damage},
+                              DamageOfMasks{network, damage});
     }
 
     void updatePressure(DeviceFields<Exec>& f)

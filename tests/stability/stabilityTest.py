@@ -131,8 +131,9 @@ class AllSpringsBroken(CaseRun):
         # plate falls apart into free particles (damage 1) and the run ends with
         # finite energies (the stress enters the strain energy). Since particles
         # left with fewer than 7 springs detach (fracture/breakSprings.H), 76 %
-        # of the particles are damaged at 40 us and the free ones are debris,
-        # not pieces: one piece is left (85 % and more than 10 pieces before)
+        # of the particles are damaged at 40 us and 1220 of the 1950 have no
+        # spring left (debris; one piece remains): before that rule 85 % were
+        # damaged and more than 10 pieces held the others
         self.copy("crackPlate")
         self.set("constant/physicalProperties", "materials/glass/failureStrain", "1e-9")
         self.set("system/controlDict", "endTime", "4e-5")
@@ -141,7 +142,7 @@ class AllSpringsBroken(CaseRun):
         self.assertEqual(f["crackSample_maxDamage"], 1)
         self.assertGreater(f["crackSample_meanDamage"], 0.5)
         self.assertGreater(f["crackSample_damagedFraction"], 0.7)
-        self.assertGreaterEqual(f["crackSample_fragments"], 1)
+        self.assertGreater(f["crackSample_debris"], 0.5 * 1950)
         self.assertEqual(f["plate_nonFinite"], 0)
         self.assertEqual(f["removed"], 0)
 

@@ -3,6 +3,7 @@
 #include "fracture/breakSprings.H"
 #include "fracture/pseudoSpringNetwork.H"
 #include "fracture/springFailure.H"
+#include "sphCore/hostExec.H"
 #include <gtest/gtest.h>
 #include <cmath>
 #include <vector>
@@ -113,42 +114,76 @@ TEST(BreakSprings, RemovedPartnerBreaksTheSpring)
     EXPECT_EQ(D[0], real(1));
 }
 
-// A 3x3x3 block: the corner particle 0 has 7 springs. Once one of them
-// breaks it is a fragment (6 < minIntactSprings): DetachFragments breaks all
-// its springs at both ends, and its partners' damage counts them; a particle
-// that keeps 7 or more is left alone, and so is one that never had more.
-TEST(DetachFragments, ParticleBelowTheMinimumLosesAllItsSpringsAtBothEnds)
+// The 3x3x3 block of particles dp apart (index x + 3 y + 9 z) with springs
+// to the 26 neighbours within 1.8 dp: a corner has 7, an edge middle 11, a
+// face centre 17, the centre 26.
+struct LatticeBlock
 {
-    const double dp = 1e-3;
-    const std::size_t side = 3, n = side * side * side;
-    std::vector<real> X(3 * n);
-    for (std::size_t i = 0; i < n; ++i)
+    static constexpr std::size_t side = 3, n = side * side * side;
+    std::vector<real> X = lattice();
+    SlotNetwork s{buildPseudoSpringNetwork(n, X.data(), X.data() + n, X.data() + 2 * n, nullptr, 1.8e-3)};
+    std::vector<real> D = std::vector<real>(n);
+
+    static std::vector<real> lattice()
     {
-        X[i] = real(dp * double(i % side));
-        X[n + i] = real(dp * double(i / side % side));
-        X[2 * n + i] = real(dp * double(i / (side * side)));
+        std::vector<real> X(3 * n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            X[i] = real(1e-3 * double(i % side));
+            X[n + i] = real(1e-3 * double(i / side % side));
+            X[2 * n + i] = real(1e-3 * double(i / (side * side)));
+        }
+        return X;
     }
-    SlotNetwork s(buildPseudoSpringNetwork(n, X.data(), X.data() + n, X.data() + 2 * n, nullptr, 1.8 * dp));
-    ASSERT_EQ(s.view().springCount(0), minIntactSprings);
-    ASSERT_EQ(s.view().springCount(13), 26);  // the centre
-    const auto rankOf = [&](std::size_t i, std::size_t j) {
+    int rankOf(std::size_t i, std::size_t j) const
+    {
         for (std::int32_t k = s.net.offsets[i]; k < s.net.offsets[i + 1]; ++k)
             if (std::size_t(s.net.partner[std::size_t(k)]) == j) return int(k - s.net.offsets[i]);
         return -1;
-    };
-    const auto breakPair = [&](std::size_t i, std::size_t j) {
+    }
+    void breakPair(std::size_t i, std::size_t j)
+    {
         s.mask[i] |= std::int32_t(1u << rankOf(i, j));
         s.mask[j] |= std::int32_t(1u << rankOf(j, i));
-    };
-    breakPair(0, 1);   // corner 0 keeps 6: a fragment
-    breakPair(2, 5);   // corner 2 keeps 6 as well
-    breakPair(4, 13);  // face centre 4 keeps 16: not a fragment
-    std::vector<real> D(n);
-    const DamageOfMasks damage{s.view(), D.data()};
-    for (std::size_t i = 0; i < n; ++i) damage(i);
-    const DetachFragments detach{s.view(), s.mask.data(), D.data()};
-    for (std::size_t i = 0; i < n; ++i) detach(i);
-    for (std::size_t i = 0; i < n; ++i) damage(i);
+    }
+    DamageOfMasks damage() { return {s.view(), D.data()}; }
+    DetachFragments detach() { return {s.view(), s.mask.data(), D.data()}; }
+    void updateDamage()
+    {
+        for (std::size_t i = 0; i < n; ++i) damage()(i);
+    }
+    // every spring is broken at both ends or at neither
+    bool symmetric() const
+    {
+        for (std::size_t i = 0; i < n; ++i)
+            for (std::int32_t k = s.net.offsets[i]; k < s.net.offsets[i + 1]; ++k)
+            {
+                const std::size_t j = std::size_t(s.net.partner[std::size_t(k)]);
+                if (s.broken(i, int(k - s.net.offsets[i])) != s.broken(j, rankOf(j, i))) return false;
+            }
+        return true;
+    }
+};
+
+// The corner particle 0 has 7 springs. Once one of them breaks it is a
+// fragment (6 < minIntactSprings): one DetachFragments pass breaks all its
+// springs at both ends, and its partners' damage counts them; a particle that
+// keeps 7 or more is left alone, and so is one that never had more.
+TEST(DetachFragments, ParticleBelowTheMinimumLosesAllItsSpringsAtBothEnds)
+{
+    LatticeBlock b;
+    auto& s = b.s;
+    auto& D = b.D;
+    const auto rankOf = [&](std::size_t i, std::size_t j) { return b.rankOf(i, j); };
+    ASSERT_EQ(s.view().springCount(0), minIntactSprings);
+    ASSERT_EQ(s.view().springCount(13), 26);  // the centre
+    b.breakPair(0, 1);   // corner 0 keeps 6: a fragment
+    b.breakPair(2, 5);   // corner 2 keeps 6 as well
+    b.breakPair(4, 13);  // face centre 4 keeps 16: not a fragment
+    b.updateDamage();
+    for (std::size_t i = 0; i < b.n; ++i) b.detach()(i);
+    b.updateDamage();
+    EXPECT_TRUE(b.symmetric());
 
     EXPECT_EQ(D[0], real(1));
     EXPECT_EQ(D[2], real(1));
@@ -167,11 +202,36 @@ TEST(DetachFragments, ParticleBelowTheMinimumLosesAllItsSpringsAtBothEnds)
     EXPECT_EQ(D[5], real(1) / real(11));  // (2,1,0): only its spring to corner 2
 
     // a particle that never had minIntactSprings springs is no fragment
-    SlotNetwork pair(buildPseudoSpringNetwork(2, X.data(), X.data() + n, X.data() + 2 * n, nullptr, 1.5 * dp));
+    const std::vector<real>& X = b.X;
+    const std::size_t n = b.n;
+    SlotNetwork pair(buildPseudoSpringNetwork(2, X.data(), X.data() + n, X.data() + 2 * n, nullptr, 1.5e-3));
     std::vector<real> Dpair(2, 0);
     const DetachFragments detachPair{pair.view(), pair.mask.data(), Dpair.data()};
     detachPair(0);
     detachPair(1);
     EXPECT_FALSE(pair.broken(0, 0));
     EXPECT_FALSE(pair.broken(1, 0));
+}
+
+// A cascade: corner 0 loses one spring and detaches; the edge particle 1,
+// left with 7 springs (4 broken before), then has 6 and detaches in the
+// second round; corner 2 loses its spring to 1 and detaches in the third.
+// detachFragments makes the rounds until no fragment keeps a spring.
+TEST(DetachFragments, RoundsGoOnWhileAPartnerDropsBelowTheMinimum)
+{
+    LatticeBlock b;
+    for (std::size_t j : {5, 11, 14, 12}) b.breakPair(1, j);  // particle 1 keeps 7 of its 11
+    b.breakPair(0, 3);                                        // corner 0 keeps 6
+    b.updateDamage();
+    const auto over = [](auto particleUpdate) { return particleUpdate; };
+    EXPECT_EQ(detachFragments<HostExec>(b.n, over, b.detach(), b.damage()), 3);
+    EXPECT_EQ(detachFragments<HostExec>(b.n, over, b.detach(), b.damage()), 0);  // nothing left to do
+    EXPECT_TRUE(b.symmetric());
+    for (std::size_t i : {0, 1, 2}) EXPECT_EQ(b.D[i], real(1)) << i;
+    // the others keep at least 7 springs
+    EXPECT_EQ(b.D[3], real(2) / real(11));   // (0,1,0): to 0 (broken first) and 1
+    EXPECT_EQ(b.D[5], real(2) / real(11));   // (2,1,0): to 1 (broken first) and 2
+    EXPECT_EQ(b.D[4], real(3) / real(17));   // (1,1,0): to 0, 1 and 2
+    EXPECT_EQ(b.D[12], real(2) / real(17));  // (0,1,1): to 1 (broken first) and 0
+    EXPECT_EQ(b.D[13], real(3) / real(26));  // the centre: to 0, 1 and 2
 }
