@@ -55,6 +55,14 @@ struct BreakSprings
         brokenMask[i] = std::int32_t(mask);
         damageOut[i] = damageOfMask(mask, springs.springCount(i));
     }
+
+    // the same with the failure strain of particle i's material
+    SPH_HD void operator()(std::size_t i, real failureStrain) const
+    {
+        BreakSprings withStrain = *this;
+        withStrain.failure = SpringFailure{failureStrain};
+        withStrain(i);
+    }
 };
 
 struct DetachFragments

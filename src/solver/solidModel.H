@@ -23,6 +23,7 @@
 #include "sphCore/particleKind.H"
 #include <algorithm>
 #include <array>
+#include <type_traits>
 #include <vector>
 
 namespace sph
@@ -52,26 +53,9 @@ struct ScatterSlots
     }
 };
 
-// with fracture, the solid particles of fracturing materials only
-struct BreakSpringsOverList
-{
-    const std::uint32_t* list;
-    const std::int32_t* material;
-    solidPasses::SolidMaterialTable materials;
-    BreakSprings update;
-    SPH_HD void operator()(std::size_t k) const
-    {
-        const std::size_t i = list[k];
-        const real epsF = materials.failureStrain[material[i]];
-        if (epsF <= real(0)) return;
-        BreakSprings u = update;
-        u.failure = SpringFailure{epsF};
-        u(i);
-    }
-};
-
-// Update(i) on the solid particles of fracturing materials only (a value
-// initialised R() for the others when Update returns one)
+// Update(i), or Update(i, failure strain of i's material), on the solid
+// particles of fracturing materials only (a value initialised R() for the
+// others when Update returns one)
 template <class Update>
 struct OnFracturingSolids
 {
@@ -82,9 +66,17 @@ struct OnFracturingSolids
     SPH_HD auto operator()(std::size_t k) const
     {
         const std::size_t i = list[k];
-        using R = decltype(update(i));
-        if (materials.failureStrain[material[i]] > real(0)) return update(i);
-        return R();
+        const real failureStrain = materials.failureStrain[material[i]];
+        if constexpr (std::is_invocable_v<const Update&, std::size_t, real>)
+        {
+            if (failureStrain > real(0)) update(i, failureStrain);
+        }
+        else
+        {
+            using R = decltype(update(i));
+            if (failureStrain > real(0)) return update(i);
+            return R();
+        }
     }
 };
 }
@@ -222,14 +214,13 @@ public:
         std::int32_t* mask = f.template get<std::int32_t>(fieldName::brokenSpringMask);
         real* damage = f.template get<real>(fieldName::damage);
         const std::int32_t* material = f.template get<std::int32_t>(fieldName::material);
-        const BreakSprings update{f.count(), f.template get<real>(fieldName::referencePosition),
-                                  f.template get<real>(fieldName::displacement), network, mask, damage,
-                                  SpringFailure{0}};
-        Exec::forEach(count_, solidDetail::BreakSpringsOverList{list_.data(), material, table_, update});
         const auto overList = [&](auto particleUpdate) {
             return solidDetail::OnFracturingSolids<decltype(particleUpdate)>{list_.data(), material, table_,
                                                                              particleUpdate};
         };
+        Exec::forEach(count_, overList(BreakSprings{f.count(), f.template get<real>(fieldName::referencePosition),
+                                                    f.template get<real>(fieldName::displacement), network, mask,
+                                                    damage, SpringFailure{0}}));
         detachFragments<Exec>(count_, overList, DetachFragments{network, mask, damage},
                               DamageOfMasks{network, damage});
     }
