@@ -71,13 +71,14 @@ struct DetachFragments
     std::int32_t* brokenMask;  // the same array as springs.brokenMask, updated in place
     const real* damage;        // D written by BreakSprings (read only here)
 
+    SPH_HD int intact(std::size_t i) const { return intactSpringsOfDamage(damage[i], springs.springCount(i)); }
+
     // a particle that lost springs and has fewer than minIntactSprings left;
     // one that never had more (a degenerate structure) is left as it is
     SPH_HD bool fragment(std::size_t i) const
     {
-        const int count = springs.springCount(i);
-        const int intact = intactSpringsOfDamage(damage[i], count);
-        return intact < count && intact < minIntactSprings;
+        const int left = intact(i);
+        return left < springs.springCount(i) && left < minIntactSprings;
     }
 
     SPH_HD void operator()(std::size_t i) const
@@ -97,7 +98,7 @@ struct PendingFragment
     DetachFragments detach;
     SPH_HD int operator()(std::size_t i) const
     {
-        return detach.fragment(i) && intactSpringsOfDamage(detach.damage[i], detach.springs.springCount(i)) > 0;
+        return detach.fragment(i) && detach.intact(i) > 0;
     }
 };
 
