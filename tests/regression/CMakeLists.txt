@@ -21,3 +21,18 @@ target_compile_definitions(regressionTests PRIVATE
   SPH_CRACKSAMPLE_EXE="$<TARGET_FILE:crackSample>"
   SPH_PROBEHISTORY_EXE="$<TARGET_FILE:probeHistory>")
 add_dependencies(regressionTests blockParticles sphFsiFoam crackSample probeHistory)
+
+# The coupled tutorials' coarse variants: minutes each on one thread, so
+# they get a timeout of their own.
+sph_add_gtest(coupledTutorialTests
+  SOURCES
+    regressionCase.cpp
+    elasticObstacleTest.cpp
+  LIBS sphCaseIO sphDictionary
+  LABELS regression
+  TIMEOUT 900)
+target_compile_definitions(coupledTutorialTests PRIVATE
+  SPH_BLOCKPARTICLES_EXE="$<TARGET_FILE:blockParticles>"
+  SPH_SPHFSIFOAM_EXE="$<TARGET_FILE:sphFsiFoam>"
+  SPH_PROBEHISTORY_EXE="$<TARGET_FILE:probeHistory>")
+add_dependencies(coupledTutorialTests blockParticles sphFsiFoam probeHistory)

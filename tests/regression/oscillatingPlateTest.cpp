@@ -11,28 +11,10 @@
 #include "regressionCase.H"
 #include <gtest/gtest.h>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 using namespace sph;
 using namespace sph::regression;
-
-namespace
-{
-// "name value" of the metric file's first line
-double metricValue(const std::string& file, const std::string& name)
-{
-    std::ifstream in(file);
-    std::string line;
-    std::getline(in, line);
-    std::istringstream words(line);
-    for (std::string key, value; words >> key >> value;)
-        if (key == name) return std::stod(value);
-    ADD_FAILURE() << "no '" << name << "' in " << file << ": " << line;
-    return 0;
-}
-}
 
 TEST(OscillatingPlate, CoarsePeriodAndAmplitude)
 {

@@ -42,4 +42,9 @@ std::string preparedTutorial(const std::string& tutorial, const std::string& tag
 
 // The state of the newest time folder of the case.
 std::string latestStatePath(const std::string& caseDir);
+
+// The value of "name" in the first line ("name value name value ...") of a
+// metric file that probeHistory or crackSample wrote; std::runtime_error
+// when the file or the name is missing.
+double metricValue(const std::string& metricFile, const std::string& name);
 }

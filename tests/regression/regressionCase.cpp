@@ -74,4 +74,15 @@ std::string latestStatePath(const std::string& caseDir)
     if (times.empty()) throw FatalError("No state", "case '" + caseDir + "' has no time folder");
     return stateFilePath(caseDir, times.back().second);
 }
+
+double metricValue(const std::string& metricFile, const std::string& name)
+{
+    std::ifstream in(metricFile);
+    std::string line;
+    if (!std::getline(in, line)) throw std::runtime_error("no metric file " + metricFile);
+    std::istringstream words(line);
+    for (std::string key, value; words >> key >> value;)
+        if (key == name) return std::stod(value);
+    throw std::runtime_error("no '" + name + "' in " + metricFile + ": " + line);
+}
 }
