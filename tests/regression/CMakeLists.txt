@@ -28,11 +28,13 @@ sph_add_gtest(coupledTutorialTests
   SOURCES
     regressionCase.cpp
     elasticObstacleTest.cpp
+    breakingObstacleTest.cpp
   LIBS sphCaseIO sphDictionary
   LABELS regression
   TIMEOUT 900)
 target_compile_definitions(coupledTutorialTests PRIVATE
   SPH_BLOCKPARTICLES_EXE="$<TARGET_FILE:blockParticles>"
   SPH_SPHFSIFOAM_EXE="$<TARGET_FILE:sphFsiFoam>"
+  SPH_CRACKSAMPLE_EXE="$<TARGET_FILE:crackSample>"
   SPH_PROBEHISTORY_EXE="$<TARGET_FILE:probeHistory>")
-add_dependencies(coupledTutorialTests blockParticles sphFsiFoam probeHistory)
+add_dependencies(coupledTutorialTests blockParticles sphFsiFoam crackSample probeHistory)

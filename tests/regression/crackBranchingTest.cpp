@@ -13,31 +13,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <map>
-#include <sstream>
 
 using namespace sph;
 using namespace sph::regression;
-
-namespace
-{
-// key value lines of crackSample.summary ('#' comments skipped)
-std::map<std::string, std::string> readSummary(const std::string& path)
-{
-    std::ifstream in(path);
-    std::map<std::string, std::string> m;
-    std::string line;
-    while (std::getline(in, line))
-    {
-        if (line.empty() || line[0] == '#') continue;
-        std::istringstream is(line);
-        std::string k, v;
-        if (is >> k >> v) m[k] = v;
-    }
-    return m;
-}
-}
 
 TEST(CrackBranching, CoarsePlateCracksAtTheNotchTip)
 {
@@ -51,7 +29,7 @@ TEST(CrackBranching, CoarsePlateCracksAtTheNotchTip)
     ASSERT_EQ(s.exitCode, 0) << s.output;
 
     // measured: initiation at 14 us (2026-12-15; the paper: 22 us at dp = 0.5 mm, 14 us at 0.25 mm)
-    const auto summary = readSummary(c + "/postProcessing/crackSample/0/crackSample.summary");
+    const auto summary = readKeyValueLines(c + "/postProcessing/crackSample/0/crackSample.summary");
     ASSERT_TRUE(summary.count("initiationTime")) << s.output;
     ASSERT_NE(summary.at("initiationTime"), "none") << s.output;
     const double initiation = std::stod(summary.at("initiationTime"));

@@ -2,6 +2,7 @@
 // fresh copy in a temporary folder, dictionary entries edited, the real
 // executables (their paths are compile definitions) run on it.
 #pragma once
+#include <map>
 #include <string>
 #include <vector>
 
@@ -47,4 +48,8 @@ std::string latestStatePath(const std::string& caseDir);
 // metric file that probeHistory or crackSample wrote; std::runtime_error
 // when the file or the name is missing.
 double metricValue(const std::string& metricFile, const std::string& name);
+
+// The "key value" lines of a file such as crackSample.summary ('#' comments
+// and empty lines skipped); empty when the file is missing.
+std::map<std::string, std::string> readKeyValueLines(const std::string& path);
 }

@@ -85,4 +85,19 @@ double metricValue(const std::string& metricFile, const std::string& name)
         if (key == name) return std::stod(value);
     throw std::runtime_error("no '" + name + "' in " + metricFile + ": " + line);
 }
+
+std::map<std::string, std::string> readKeyValueLines(const std::string& path)
+{
+    std::ifstream in(path);
+    std::map<std::string, std::string> m;
+    std::string line;
+    while (std::getline(in, line))
+    {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream is(line);
+        std::string k, v;
+        if (is >> k >> v) m[k] = v;
+    }
+    return m;
+}
 }
