@@ -445,6 +445,9 @@ void runSolver(const SolverOptions& options)
                         "own limit, C h / (c_L + |v|max) with C = %g)\n",
                         solidSubSteps(tc, settings, dt, engine->maxSpeed()), settings.solid.maxSubSteps,
                         acousticCourant(tc));
+        if (settings.solid.wallContact)
+            std::printf("Solid-wall contact: noPenetration (a solid particle within dp of a wall particle does not "
+                        "move into the wall)\n");
         std::printf("\n");
     }
     if (options.benchmarkSteps > 0)

@@ -52,6 +52,9 @@ struct SolidScheme
     // half step, the water's force held; maxSubSteps bounds them per half step
     bool subCycling = false;
     int maxSubSteps = 64;
+    // solid { wallContact { type none|noPenetration; } } (not in the paper;
+    // solid/wallContact.H): solid particles may not move into rigid walls
+    bool wallContact = false;
 };
 
 struct SolverSettings

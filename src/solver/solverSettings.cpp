@@ -75,7 +75,7 @@ void readSolidScheme(const Dictionary& schemes, SolidScheme& s)
     if (!schemes.found("solid")) return;
     const Dictionary& d = schemes.subDict("solid");
     d.checkKeywords({"type", "artificialViscosity", "artificialPressure", "hourglassControl", "springRadius", "momentum",
-                     "subCycling"});
+                     "subCycling", "wallContact"});
     d.getChoice("type", {"pseudoSpring"});
     readCoefficients(d, "artificialViscosity", "monaghan", {{"beta1", &s.beta1, inf}, {"beta2", &s.beta2, inf}});
     readCoefficients(d, "artificialPressure", "monaghan", {{"gamma", &s.gamma, inf}});
@@ -96,6 +96,12 @@ void readSolidScheme(const Dictionary& schemes, SolidScheme& s)
         const long k = c.getIntOr("maxSubSteps", s.maxSubSteps);
         if (k < 1 || k > 100000) c.fail("maxSubSteps", "maxSubSteps must be in [1, 100000]");
         s.maxSubSteps = int(k);
+    }
+    if (d.found("wallContact"))
+    {
+        const Dictionary& c = d.subDict("wallContact");
+        c.checkKeywords({"type"});
+        s.wallContact = c.getChoice("type", {"none", "noPenetration"}) == "noPenetration";
     }
     s.springRadius = d.getScalarOr("springRadius", s.springRadius);
     if (!(s.springRadius >= 1 && s.springRadius < 2.5))

@@ -11,6 +11,7 @@
 #include "sphCore/deviceFields.H"
 #include "sphCore/neighbourGrid.H"
 #include "sphCore/particleKind.H"
+#include "wallContactPass.H"
 #include <array>
 #include <chrono>
 #include <optional>
@@ -200,6 +201,7 @@ public:
         fields_.upload(initial);
         if (hasParticles(initial, ParticleKind::solid)) solid_.emplace(settings, fields_);
         coupled_ = solid_ && weaklyCompressible() && hasParticles(initial, ParticleKind::fluid);
+        wallContact_ = solid_ && settings.solid.wallContact && hasParticles(initial, ParticleKind::wall);
         if (coupled_)
         {
             fields_.template add<real>(fieldName::structureAcceleration, 3);
@@ -228,7 +230,7 @@ public:
                noSlipVelocity_.bytes() + cellHasFluid_.bytes() + flags_.bytes() + nearBoundary_.bytes() +
                fluidList_.bytes() + nearBoundaryList_.bytes() + keep_.bytes() +
                structurePressure_.bytes() + structureDensity_.bytes() + structureMass_.bytes() +
-               fluidForceAtN_.bytes() + (solid_ ? solid_->bytes() : 0);
+               fluidForceAtN_.bytes() + contactNormals_.bytes() + (solid_ ? solid_->bytes() : 0);
     }
 
     void setTime(double t) override { time_ = t; }
@@ -251,6 +253,7 @@ public:
         const StartView s = startView();
         const RateView r = rates();
         if (weaklyCompressible()) selectParticles(m, r);
+        if (wallContact_) findWallContacts(m);
         const FluidPredictorCorrector scheme{real(deltaT)};
         const bool subCycled = subCycling();
         timed("integration", [&] {
@@ -262,6 +265,7 @@ public:
             // rates at n (predictor) and at n+1/2 (corrector), Algorithm 1 steps 3-5
             const double t = corrector ? time_ + 0.5 * deltaT : time_;
             evaluateRates(m, r, t, !subCycled);
+            if (wallContact_ && !subCycled) constrainWallContacts(r);
             if (subCycled)
             {
                 timed("integration", [&] {
@@ -604,6 +608,27 @@ private:
                 fields_.template get<real>(fieldName::structureAcceleration), fields_.count()};
     }
 
+    // the solid-wall contact (wallContactPass.H): normals and start velocities
+    void findWallContacts(const engineDetail::MotionView& m)
+    {
+        timed("wallContact", [&] {
+            contactNormals_.resize(3 * solid_->solidCount());
+            const FindWallContacts pass{grid_.view(), m.x, m.y, m.z, m.vx, m.vy, m.vz, m.kind, m.tag, solid_->list(),
+                                        WendlandC2(real(settings_.h())), WallNoPenetration{real(settings_.dp)},
+                                        contactNormals()};
+            Exec::forEach(solid_->solidCount(), pass);
+        });
+    }
+
+    void constrainWallContacts(const engineDetail::RateView& r)
+    {
+        timed("wallContact", [&] {
+            Exec::forEach(solid_->solidCount(), ConstrainAcceleration{solid_->list(), r.ax, r.ay, r.az, contactNormals()});
+        });
+    }
+
+    ContactNormals contactNormals() { return {contactNormals_.data(), solid_->solidCount()}; }
+
     bool subCycling() const { return solid_ && settings_.solid.subCycling && weaklyCompressible(); }
 
     // Solid sub-cycling (sphSchemes solid { subCycling { type heldFluidForce; } },
@@ -642,6 +667,7 @@ private:
                                              list, fields_.template get<real>(fieldName::mass),
                                              fields_.template get<real>(fieldName::fluidForce),
                                              secondHalf ? fluidForceAtN_.data() : nullptr, structureForce(r), count});
+                if (wallContact_) constrainWallContacts(r);
                 Exec::forEach(count, OverList<AdvanceHalfStep>{list, {m, s, r, scheme, corrector}});
                 solid_->advance(fields_, startVelocity(s), r.ax, r.ay, r.az, hs, corrector);
             }
@@ -669,6 +695,8 @@ private:
     DeviceArray<CellIndex, Exec> flags_, fluidList_, nearBoundaryList_;  // flags_: scan scratch of the lists
     // the boundary state of structure particles seen by the water (coupled scenes only)
     bool coupled_ = false;
+    bool wallContact_ = false;  // solid-wall contact (solid/wallContact.H), with solids and walls only
+    DeviceArray<real, Exec> contactNormals_;  // per solid particle, list-indexed (wallContactPass.H)
     DeviceArray<real, Exec> structurePressure_, structureDensity_, structureMass_;
     std::size_t fluidCount_ = 0, nearBoundaryCount_ = 0;
     // health check and removal (ParticleEngine::step's rule)

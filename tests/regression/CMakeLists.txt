@@ -12,6 +12,7 @@ sph_add_gtest(regressionTests
     couplingTest.cpp
     oscillatingPlateTest.cpp
     rubberGateTest.cpp
+    wallContactTest.cpp
   LIBS sphCaseIO sphDictionary
   LABELS regression
   TIMEOUT 400)

@@ -1,4 +1,4 @@
-// readSolverSettings: the solid scheme's momentum form and sub-cycling of system/sphSchemes.
+// readSolverSettings: the solid scheme's momentum form, sub-cycling and wall contact of system/sphSchemes.
 #include "../caseIO/scratchDirectory.H"
 #include "solver/solverSettings.H"
 #include "sphCore/fatalError.H"
@@ -86,4 +86,18 @@ TEST(SolverSettings, solidMomentumFormIsThePapersByDefaultAndSelectable)
         EXPECT_NE(what.find("paper"), std::string::npos) << what;
         EXPECT_NE(what.find("sphSchemes"), std::string::npos) << what;    // and the file
     }
+}
+
+TEST(SolverSettings, solidWallContactIsOffByDefaultAndSelectable)
+{
+    ScratchDirectory dir("settingsWallContact");
+    writeCase(dir, "hOverDp 1.3;\n");
+    EXPECT_FALSE(readSolverSettings(dir.str()).solid.wallContact);
+    writeCase(dir, "solid { type pseudoSpring; wallContact { type noPenetration; } }\n");
+    EXPECT_TRUE(readSolverSettings(dir.str()).solid.wallContact);
+    writeCase(dir, "solid { type pseudoSpring; wallContact { type stick; } }\n");
+    const std::string what = errorOf(dir);
+    EXPECT_NE(what.find("noPenetration"), std::string::npos) << what;
+    EXPECT_NE(what.find("none"), std::string::npos) << what;
+    EXPECT_NE(what.find("sphSchemes"), std::string::npos) << what;
 }
