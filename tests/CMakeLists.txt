@@ -5,7 +5,7 @@ include(GoogleTest)
 
 # sph_add_gtest(<name> SOURCES ... LIBS ... LABELS ... [TIMEOUT s])
 function(sph_add_gtest name)
-  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT;COST" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
@@ -15,11 +15,16 @@ function(sph_add_gtest name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
+  # COST: ctest starts costlier tests first (a fresh build has no timings of
+  # its own), so minutes-long tests do not start last and run alone
+  if(NOT T_COST)
+    set(T_COST 0)
+  endif()
   # OpenMP threads that spin while waiting slow every other test that ctest
   # runs beside them on a small machine: passive waiting
   gtest_discover_tests(${name}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT} ENVIRONMENT "OMP_WAIT_POLICY=passive"
+    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT} COST ${T_COST} ENVIRONMENT "OMP_WAIT_POLICY=passive"
     DISCOVERY_TIMEOUT 60)
 endfunction()
 

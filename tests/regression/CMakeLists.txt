@@ -32,7 +32,8 @@ sph_add_gtest(coupledTutorialTests
     breakingObstacleTest.cpp
   LIBS sphCaseIO sphDictionary
   LABELS regression
-  TIMEOUT 900)
+  TIMEOUT 900
+  COST 1000)
 target_compile_definitions(coupledTutorialTests PRIVATE
   SPH_BLOCKPARTICLES_EXE="$<TARGET_FILE:blockParticles>"
   SPH_SPHFSIFOAM_EXE="$<TARGET_FILE:sphFsiFoam>"
