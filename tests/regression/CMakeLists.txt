@@ -1,6 +1,17 @@
 # Regression tests: the real executables on (coarse, shortened) tutorial cases,
-# the written state compared with physics. Each test takes well under 3 minutes
-# on 2 cores; ctest -L regression.
+# the written state compared with physics; ctest -L regression.
+
+# the applications a regression test runs (regressionCase.H), by path
+function(sph_regression_applications target)
+  target_compile_definitions(${target} PRIVATE
+    SPH_BLOCKPARTICLES_EXE="$<TARGET_FILE:blockParticles>"
+    SPH_SPHFSIFOAM_EXE="$<TARGET_FILE:sphFsiFoam>"
+    SPH_CRACKSAMPLE_EXE="$<TARGET_FILE:crackSample>"
+    SPH_PROBEHISTORY_EXE="$<TARGET_FILE:probeHistory>")
+  add_dependencies(${target} blockParticles sphFsiFoam crackSample probeHistory)
+endfunction()
+
+# each well under 3 minutes on 2 cores
 sph_add_gtest(regressionTests
   SOURCES
     regressionCase.cpp
@@ -16,15 +27,10 @@ sph_add_gtest(regressionTests
   LIBS sphCaseIO sphDictionary
   LABELS regression
   TIMEOUT 400)
-target_compile_definitions(regressionTests PRIVATE
-  SPH_BLOCKPARTICLES_EXE="$<TARGET_FILE:blockParticles>"
-  SPH_SPHFSIFOAM_EXE="$<TARGET_FILE:sphFsiFoam>"
-  SPH_CRACKSAMPLE_EXE="$<TARGET_FILE:crackSample>"
-  SPH_PROBEHISTORY_EXE="$<TARGET_FILE:probeHistory>")
-add_dependencies(regressionTests blockParticles sphFsiFoam crackSample probeHistory)
+sph_regression_applications(regressionTests)
 
-# The coupled tutorials' coarse variants: minutes each on one thread, so
-# they get a timeout of their own.
+# The coupled tutorials' coarse variants: 7-9 minutes each on one thread, so
+# they get a timeout of their own and start first.
 sph_add_gtest(coupledTutorialTests
   SOURCES
     regressionCase.cpp
@@ -34,9 +40,4 @@ sph_add_gtest(coupledTutorialTests
   LABELS regression
   TIMEOUT 900
   COST 1000)
-target_compile_definitions(coupledTutorialTests PRIVATE
-  SPH_BLOCKPARTICLES_EXE="$<TARGET_FILE:blockParticles>"
-  SPH_SPHFSIFOAM_EXE="$<TARGET_FILE:sphFsiFoam>"
-  SPH_CRACKSAMPLE_EXE="$<TARGET_FILE:crackSample>"
-  SPH_PROBEHISTORY_EXE="$<TARGET_FILE:probeHistory>")
-add_dependencies(coupledTutorialTests blockParticles sphFsiFoam crackSample probeHistory)
+sph_regression_applications(coupledTutorialTests)

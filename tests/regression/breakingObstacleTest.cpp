@@ -20,19 +20,16 @@ using namespace sph::regression;
 
 TEST(BreakingObstacle, CoarseObstacleCracksAtItsRootAfterTheImpact)
 {
-    const std::string c = preparedTutorial("breakingObstacle", "breakingObstacleCoarse",
-                                           {{"system/blockParticlesDict", "dp", "0.004"},
-                                            {"system/blockParticlesDict", "W", "0.016"},
-                                            {"system/crackSampleDict", "crack/origin", "(0.286 0.008 0)"},
-                                            {"system/controlDict", "maxCo", "0.5"},
-                                            {"system/controlDict", "endTime", "0.26"}});
-    const RunResult run = runOnCase(SPH_SPHFSIFOAM_EXE, c, "-device cpu");
-    ASSERT_EQ(run.exitCode, 0) << run.output;
-    const RunResult post = runOnCase(SPH_CRACKSAMPLE_EXE, c);
-    ASSERT_EQ(post.exitCode, 0) << post.output;
+    const std::string c = solvedTutorial("breakingObstacle", "breakingObstacleCoarse",
+                                         {{"system/blockParticlesDict", "dp", "0.004"},
+                                          {"system/blockParticlesDict", "W", "0.016"},
+                                          {"system/crackSampleDict", "crack/origin", "(0.286 0.008 0)"},
+                                          {"system/controlDict", "maxCo", "0.5"},
+                                          {"system/controlDict", "endTime", "0.26"}},
+                                         {SPH_CRACKSAMPLE_EXE});
     const auto summary = readKeyValueLines(c + "/postProcessing/crackSample/0/crackSample.summary");
-    ASSERT_TRUE(summary.count("initiationTime") && summary.count("finalCrackLength")) << post.output;
-    ASSERT_NE(summary.at("initiationTime"), "none") << "no spring broke by 0.26 s\n" << post.output;
+    ASSERT_TRUE(summary.count("initiationTime") && summary.count("finalCrackLength"));
+    ASSERT_NE(summary.at("initiationTime"), "none") << "no spring broke by 0.26 s";
     const double initiation = std::stod(summary.at("initiationTime"));
     const double length = std::stod(summary.at("finalCrackLength"));
     std::printf("first broken springs at %.3f s, crack %.4f m long at 0.26 s (thickness 0.012 m)\n", initiation,

@@ -33,15 +33,6 @@ std::vector<std::pair<double, ParticleFields>> writtenStates(const std::string& 
     return states;
 }
 
-std::string solvedCase(const std::string& name)
-{
-    const std::string c = copyTestCase(name, name);
-    const RunResult b = runOnCase(SPH_BLOCKPARTICLES_EXE, c);
-    EXPECT_EQ(b.exitCode, 0) << b.output;
-    const RunResult r = runOnCase(SPH_SPHFSIFOAM_EXE, c, "-device cpu");
-    EXPECT_EQ(r.exitCode, 0) << r.output;
-    return c;
-}
 }
 
 // tests/regression/cases/submergedBlock: a block 0.04 x 0.04 x 0.03 m (8 x 8 x 6
@@ -57,7 +48,7 @@ std::string solvedCase(const std::string& name)
 // would be twice as large; with a wrong sign it would point down.
 TEST(Coupling, SubmergedBlockFeelsArchimedesForce)
 {
-    const std::string c = solvedCase("submergedBlock");
+    const std::string c = solvedTestCase("submergedBlock", "submergedBlock");
     const double V = 0.04 * 0.04 * 0.03, archimedes = rhoWater * g * V;
     double sum = 0;
     int states = 0;

@@ -20,18 +20,15 @@ using namespace sph::regression;
 TEST(CrackBranching, CoarsePlateCracksAtTheNotchTip)
 {
     const double dp = 1e-3, H = 0.04, notchTip = 0.05;
-    const std::string c = preparedTutorial("crackBranching3D", "crackBranching",
-                                           {{"system/blockParticlesDict", "dp", "0.001"},
-                                            {"system/controlDict", "endTime", "4e-05"}});
-    const RunResult r = runOnCase(SPH_SPHFSIFOAM_EXE, c, "-device cpu");
-    ASSERT_EQ(r.exitCode, 0) << r.output;
-    const RunResult s = runOnCase(SPH_CRACKSAMPLE_EXE, c);
-    ASSERT_EQ(s.exitCode, 0) << s.output;
+    const std::string c = solvedTutorial("crackBranching3D", "crackBranching",
+                                         {{"system/blockParticlesDict", "dp", "0.001"},
+                                          {"system/controlDict", "endTime", "4e-05"}},
+                                         {SPH_CRACKSAMPLE_EXE});
 
     // measured: initiation at 14 us (2026-12-15; the paper: 22 us at dp = 0.5 mm, 14 us at 0.25 mm)
     const auto summary = readKeyValueLines(c + "/postProcessing/crackSample/0/crackSample.summary");
-    ASSERT_TRUE(summary.count("initiationTime")) << s.output;
-    ASSERT_NE(summary.at("initiationTime"), "none") << s.output;
+    ASSERT_TRUE(summary.count("initiationTime"));
+    ASSERT_NE(summary.at("initiationTime"), "none");
     const double initiation = std::stod(summary.at("initiationTime"));
     std::printf("initiation at %g s\n", initiation);
     EXPECT_GE(initiation, 1e-5);

@@ -19,16 +19,13 @@ using namespace sph::regression;
 
 TEST(ElasticObstacle, CoarseObstacleBendsLikeTheReferences)
 {
-    const std::string c = preparedTutorial("elasticObstacle", "elasticObstacleCoarse",
-                                           {{"system/blockParticlesDict", "dp", "0.004"},
-                                            {"system/blockParticlesDict", "W", "0.016"},
-                                            {"system/probeHistoryDict", "W", "0.016"},
-                                            {"system/controlDict", "maxCo", "0.5"},
-                                            {"system/controlDict", "endTime", "0.3"}});
-    const RunResult run = runOnCase(SPH_SPHFSIFOAM_EXE, c, "-device cpu");
-    ASSERT_EQ(run.exitCode, 0) << run.output;
-    const RunResult post = runOnCase(SPH_PROBEHISTORY_EXE, c);
-    ASSERT_EQ(post.exitCode, 0) << post.output;
+    const std::string c = solvedTutorial("elasticObstacle", "elasticObstacleCoarse",
+                                         {{"system/blockParticlesDict", "dp", "0.004"},
+                                          {"system/blockParticlesDict", "W", "0.016"},
+                                          {"system/probeHistoryDict", "W", "0.016"},
+                                          {"system/controlDict", "maxCo", "0.5"},
+                                          {"system/controlDict", "endTime", "0.3"}},
+                                         {SPH_PROBEHISTORY_EXE});
     const std::string metric = c + "/postProcessing/topCornerMeduri/topCornerMeduri.metric";
     const double peak = metricValue(metric, "peak"), time = metricValue(metric, "time");
     std::printf("top corner: peak dx %.4f m at %.3f s (references 0.041-0.049 m at 0.235 s)\n", peak, time);

@@ -18,13 +18,10 @@ using namespace sph::regression;
 
 TEST(OscillatingPlate, CoarsePeriodAndAmplitude)
 {
-    const std::string c = preparedTutorial("oscillatingPlate", "period",
-                                           {{"system/blockParticlesDict", "dp", "0.005"},
-                                            {"system/controlDict", "endTime", "0.6"}});
-    const RunResult run = runOnCase(SPH_SPHFSIFOAM_EXE, c, "-device cpu");
-    ASSERT_EQ(run.exitCode, 0) << run.output;
-    const RunResult post = runOnCase(SPH_PROBEHISTORY_EXE, c);
-    ASSERT_EQ(post.exitCode, 0) << post.output;
+    const std::string c = solvedTutorial("oscillatingPlate", "period",
+                                         {{"system/blockParticlesDict", "dp", "0.005"},
+                                          {"system/controlDict", "endTime", "0.6"}},
+                                         {SPH_PROBEHISTORY_EXE});
     const std::string metric = c + "/postProcessing/tip/tip.metric";
     const double error = metricValue(metric, "relativeError");
     EXPECT_GT(error, 0.24);

@@ -41,6 +41,18 @@ struct EntryEdit
 std::string preparedTutorial(const std::string& tutorial, const std::string& tag,
                              const std::vector<EntryEdit>& edits);
 
+// preparedTutorial, then sphFsiFoam -device cpu and each post-processing
+// executable on the copy (std::runtime_error with the output of the first
+// that fails); returns the copy's path.
+std::string solvedTutorial(const std::string& tutorial, const std::string& tag,
+                           const std::vector<EntryEdit>& edits,
+                           const std::vector<std::string>& postProcessing = {});
+
+// The same for tests/regression/cases/<name>: copyTestCase, the edits,
+// blockParticles and sphFsiFoam -device cpu.
+std::string solvedTestCase(const std::string& name, const std::string& tag,
+                           const std::vector<EntryEdit>& edits = {});
+
 // The state of the newest time folder of the case.
 std::string latestStatePath(const std::string& caseDir);
 

@@ -43,13 +43,44 @@ void setEntry(const std::string& dictFile, const std::string& key, const std::st
     writeFileAtomically(dictFile, e.text);
 }
 
+namespace
+{
+// runs executable on the case; std::runtime_error with its output if it fails
+void runOrThrow(const std::string& executable, const std::string& caseDir, const std::string& arguments = "")
+{
+    const RunResult r = runOnCase(executable, caseDir, arguments);
+    if (r.exitCode != 0)
+        throw std::runtime_error(fs::path(executable).filename().string() + " failed on " + caseDir + ":\n" +
+                                 r.output);
+}
+
+std::string prepared(const std::string& c, const std::vector<EntryEdit>& edits)
+{
+    for (const EntryEdit& e : edits) setEntry(c + "/" + e.file, e.key, e.value);
+    runOrThrow(SPH_BLOCKPARTICLES_EXE, c);
+    return c;
+}
+}
+
 std::string preparedTutorial(const std::string& tutorial, const std::string& tag,
                              const std::vector<EntryEdit>& edits)
 {
-    const std::string c = copyTutorial(tutorial, tag);
-    for (const EntryEdit& e : edits) setEntry(c + "/" + e.file, e.key, e.value);
-    const RunResult r = runOnCase(SPH_BLOCKPARTICLES_EXE, c);
-    if (r.exitCode != 0) throw std::runtime_error("blockParticles failed on " + c + ":\n" + r.output);
+    return prepared(copyTutorial(tutorial, tag), edits);
+}
+
+std::string solvedTutorial(const std::string& tutorial, const std::string& tag,
+                           const std::vector<EntryEdit>& edits, const std::vector<std::string>& postProcessing)
+{
+    const std::string c = preparedTutorial(tutorial, tag, edits);
+    runOrThrow(SPH_SPHFSIFOAM_EXE, c, "-device cpu");
+    for (const std::string& post : postProcessing) runOrThrow(post, c);
+    return c;
+}
+
+std::string solvedTestCase(const std::string& name, const std::string& tag, const std::vector<EntryEdit>& edits)
+{
+    const std::string c = prepared(copyTestCase(name, tag), edits);
+    runOrThrow(SPH_SPHFSIFOAM_EXE, c, "-device cpu");
     return c;
 }
 

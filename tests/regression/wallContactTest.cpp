@@ -54,13 +54,8 @@ BlockHeight blockHeight(const ParticleFields& f)
 
 std::string solvedFallingBlock(const std::string& contactType)
 {
-    const std::string c = copyTestCase("fallingBlock", "fallingBlock-" + contactType);
-    setEntry(c + "/system/sphSchemes", "solid/wallContact/type", contactType);
-    const RunResult b = runOnCase(SPH_BLOCKPARTICLES_EXE, c);
-    EXPECT_EQ(b.exitCode, 0) << b.output;
-    const RunResult r = runOnCase(SPH_SPHFSIFOAM_EXE, c, "-device cpu");
-    EXPECT_EQ(r.exitCode, 0) << r.output;
-    return c;
+    return solvedTestCase("fallingBlock", "fallingBlock-" + contactType,
+                          {{"system/sphSchemes", "solid/wallContact/type", contactType}});
 }
 }
 
