@@ -623,7 +623,10 @@ private:
     void constrainWallContacts(const engineDetail::RateView& r)
     {
         timed("wallContact", [&] {
-            Exec::forEach(solid_->solidCount(), ConstrainAcceleration{solid_->list(), r.ax, r.ay, r.az, contactNormals()});
+            real* structureAcceleration =
+                coupled_ ? fields_.template get<real>(fieldName::structureAcceleration) : nullptr;
+            Exec::forEach(solid_->solidCount(), ConstrainAcceleration{solid_->list(), r.ax, r.ay, r.az, contactNormals(),
+                                                                      structureAcceleration, fields_.count()});
         });
     }
 

@@ -6,7 +6,8 @@
 //   FindWallContacts       after the sort, before the step's start state is
 //                          saved: the normals, and the start velocities
 //                          constrained
-//   ConstrainAcceleration  after every evaluation of the solid's rates
+//   ConstrainAcceleration  after every evaluation of the solid's rates (also
+//                          the structure acceleration of eq. 9 in coupled scenes)
 #pragma once
 #include "solid/wallContact.H"
 #include "sphCore/neighbourGrid.H"
@@ -85,6 +86,15 @@ struct ConstrainAcceleration
     const CellIndex* list;
     real *ax, *ay, *az;
     ContactNormals normals;
-    SPH_HD void operator()(std::size_t k) const { constrainVector(ax, ay, az, list[k], normals.load(k)); }
+    real* structureAcceleration;  // 3 n, with water (eq. 9 uses it), else nullptr
+    std::size_t n;
+    SPH_HD void operator()(std::size_t k) const
+    {
+        const std::size_t a = list[k];
+        const Vec3 normal = normals.load(k);
+        constrainVector(ax, ay, az, a, normal);
+        if (structureAcceleration)
+            constrainVector(structureAcceleration, structureAcceleration + n, structureAcceleration + 2 * n, a, normal);
+    }
 };
 }
