@@ -4,6 +4,9 @@
 include(GoogleTest)
 
 # sph_add_gtest(<name> SOURCES ... LIBS ... LABELS ... [TIMEOUT s])
+# The timeouts catch hangs, not slowness: they are about 3.5 times the
+# longest time seen on the project's 2-core VM, whose speed varies by a
+# factor of 3 between machines (2026-12-15 and 2026-12-20).
 function(sph_add_gtest name)
   cmake_parse_arguments(T "" "TIMEOUT;COST" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
@@ -13,7 +16,7 @@ function(sph_add_gtest name)
     SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SPH_BINARY_DIR="${PROJECT_BINARY_DIR}")
   if(NOT T_TIMEOUT)
-    set(T_TIMEOUT 300)
+    set(T_TIMEOUT 1000)
   endif()
   # COST: ctest starts costlier tests first (a fresh build has no timings of
   # its own), so minutes-long tests do not start last and run alone

@@ -34,7 +34,8 @@ enum class FaultField : std::uint8_t
     density,       // non-finite
     densityRange,  // a fluid density outside (densityLow, densityHigh)
     pressure,      // non-finite
-    solidEnergy    // the solid's kinetic energy above the audit's bound (the fastest solid particle is named)
+    solidEnergy,   // the solid's kinetic energy above the audit's bound (the fastest solid particle is named)
+    fluidEnergy    // the fluid's kinetic energy above the audit's bound (the fastest fluid particle is named)
 };
 inline const char* faultFieldName(FaultField f)
 {
@@ -47,6 +48,7 @@ inline const char* faultFieldName(FaultField f)
         case FaultField::densityRange: return "density";
         case FaultField::pressure: return "pressure";
         case FaultField::solidEnergy: return "solid energy";
+        case FaultField::fluidEnergy: return "fluid energy";
     }
     return "unknown";
 }
@@ -64,9 +66,17 @@ struct ParticleFault
     double density = 0, pressure = 0;
     double speedLimit = 0;                  // |v| bound: 100 x the fastest wave speed (fluid c0, solid c_L)
     double densityLow = 0, densityHigh = 0;  // fluid density bounds: (0.5, 2) rho0
-    // the solid's energy audit (SphEngine::auditSolidEnergy): kinetic energy K,
-    // supplied energy E0 + W and the bound's factor (K <= factor (E0 + W))
-    double solidKineticEnergy = 0, solidSuppliedEnergy = 0, energyAuditFactor = 0;
+    // the energy audit of the phase that failed (solver/energyAudit.H): its
+    // kinetic energy K, the energy it was given and the bound's factor
+    double auditKineticEnergy = 0, auditGivenEnergy = 0, energyAuditFactor = 0;
+};
+
+// The largest kinetic energy / bound of the solid's and the fluid's energy
+// audit (solver/energyAudit.H) over the steps so far, and the time of the
+// state where it was reached; -1 for a phase that is not audited.
+struct EnergyAuditMargins
+{
+    double solid = -1, solidTime = 0, fluid = -1, fluidTime = 0;
 };
 
 // Particles removed because they left the domain box, by ParticleKind.
@@ -102,9 +112,9 @@ public:
     // every position, velocity, density and pressure is finite, |v| <= 100 c
     // (c the fastest wave speed: the fluid's c0 or a solid's longitudinal wave
     // speed) and a fluid density lies in (0.5, 2) rho0 (rho0 of the fluid
-    // material; the bounds are not applied without one); with solid particles
-    // their kinetic energy is at most 2 times the energy they were given
-    // (SphEngine::auditSolidEnergy). Box: the blockParticlesDict domain,
+    // material; the bounds are not applied without one); the kinetic energy
+    // of the solid and of the fluid is at most 2 times the energy each was
+    // given (solver/energyAudit.H). Box: the blockParticlesDict domain,
     // closed, widened by 1e-3 dp.
     virtual void step(double deltaT) = 0;
     // the time of the current state (for time-dependent loads, e.g. the ramp of
@@ -120,6 +130,8 @@ public:
     virtual RemovedParticles takeRemoved() = 0;
     // largest particle speed (from the same fused reduction as fault())
     virtual double maxSpeed() = 0;
+    // how close each energy audit came to its bound so far
+    virtual EnergyAuditMargins energyAuditMargins() const = 0;
     // copy the whole state to the host (for output)
     virtual void download(ParticleFields& host) = 0;
     // copy only the fields named (those that exist) to the host (for the in-loop samplers)

@@ -181,7 +181,7 @@ public:
     std::size_t fastest(DeviceFields<Exec>& f)
     {
         return Exec::transformReduce(count_, solidPasses::SolidSpeed{list_.data(), state(f)},
-                                     solidPasses::FastestParticle{}, solidPasses::FasterOf{})
+                                     FastestParticle{}, FasterOf{})
             .index;
     }
 

@@ -20,6 +20,7 @@
 // AdvanceSolid then advances S (Jaumann rate, eq. 16), the strain and, with
 // fracture, the displacement u with the predictor-corrector of Algorithm 1.
 #pragma once
+#include "energyAudit.H"
 #include "fracture/springFailure.H"
 #include "fracture/springNetworkView.H"
 #include "integration/predictorCorrector.H"
@@ -406,13 +407,14 @@ struct SolidEos
 struct SolidEnergySummary
 {
     double kinetic = 0, power = 0, elastic = 0, mass = 0;
+    double water = 0;  // the part of power from the water, v.f_water (the fluid audit's P_w)
 };
 
 struct CombineSolidEnergy
 {
     SPH_HD SolidEnergySummary operator()(const SolidEnergySummary& a, const SolidEnergySummary& b) const
     {
-        return {a.kinetic + b.kinetic, a.power + b.power, a.elastic + b.elastic, a.mass + b.mass};
+        return {a.kinetic + b.kinetic, a.power + b.power, a.elastic + b.elastic, a.mass + b.mass, a.water + b.water};
     }
 };
 
@@ -431,11 +433,11 @@ struct SolidEnergyTerms
     {
         const std::size_t i = list[k];
         const Vec3 v = s.velocity(i);
-        Vec3 load = gravity * s.mass[i] + traction.force(i);
-        if (fluidForce) load += Vec3(fluidForce[i], fluidForce[n + i], fluidForce[2 * n + i]);
+        const Vec3 water = fluidForce ? Vec3(fluidForce[i], fluidForce[n + i], fluidForce[2 * n + i]) : Vec3();
         SolidEnergySummary e;
         e.kinetic = kineticEnergy(s.mass[i], v);
-        e.power = dot(v, load);
+        e.water = dot(v, water);
+        e.power = dot(v, gravity * s.mass[i] + traction.force(i)) + e.water;
         if (atStart)
         {
             const ElasticMaterial& mat = materials.of(s.material[i]);
@@ -446,22 +448,7 @@ struct SolidEnergyTerms
     }
 };
 
-// The fastest solid particle (the one an audit fault names; the lowest index
-// of equal speeds): |v|^2 and its particle index.
-struct FastestParticle
-{
-    real speed2 = -1;
-    std::uint32_t index = 0;
-};
-
-struct FasterOf
-{
-    SPH_HD FastestParticle operator()(const FastestParticle& a, const FastestParticle& b) const
-    {
-        return a.speed2 > b.speed2 || (a.speed2 == b.speed2 && a.index < b.index) ? a : b;
-    }
-};
-
+// the speed of solid particle list[k] (SolidModel::fastest)
 struct SolidSpeed
 {
     const std::uint32_t* list;

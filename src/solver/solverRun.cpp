@@ -2,6 +2,7 @@
 #include "caseIO/stateFile.H"
 #include "caseIO/timeDirectories.H"
 #include "caseIO/xdmfSeries.H"
+#include "energyAudit.H"
 #include "fluid/timeStepLimits.H"
 #include "particleEngine.H"
 #include "sampling/solverFunctions.H"
@@ -248,19 +249,44 @@ std::string faultText(const ParticleFault& f)
             break;
         case FaultField::pressure: std::snprintf(buf, sizeof buf, "a non-finite pressure %g", f.pressure); break;
         case FaultField::solidEnergy:
+        case FaultField::fluidEnergy:
+        {
+            const bool solid = f.field == FaultField::solidEnergy;
             std::snprintf(buf, sizeof buf,
-                          "the largest speed of the solid, velocity %s, |v| = %.6g m/s, while the solid's kinetic "
-                          "energy %.6g J is above %g times the energy it was given, %.6g J (its kinetic and elastic "
-                          "energy at the start and the work of gravity, traction zones and water since): the solid "
-                          "gains energy from nowhere, as an unstable solid does (a step above its stable limit "
-                          "is one cause)",
-                          v.c_str(), norm(f.velocity), f.solidKineticEnergy, f.energyAuditFactor,
-                          f.solidSuppliedEnergy);
+                          "the largest speed of the %s, velocity %s, |v| = %.6g m/s, while the %s's kinetic "
+                          "energy %.6g J is above %g times the energy it was given, %.6g J (%s): the %s "
+                          "gains energy from nowhere, as an unstable %s",
+                          solid ? "solid" : "fluid", v.c_str(), norm(f.velocity), solid ? "solid" : "fluid",
+                          f.auditKineticEnergy, f.energyAuditFactor, f.auditGivenEnergy,
+                          solid ? "its kinetic and elastic energy at the start and the work of gravity, traction "
+                                  "zones and water since"
+                                : "its kinetic energy at the start and the gravitational and compression energy "
+                                  "it has released since, less its work on the structure",
+                          solid ? "solid" : "fluid", solid ? "solid does (a step above its stable limit is one cause)"
+                                                           : "fluid does (one without density diffusion and "
+                                                             "artificial viscosity, or above its stable step)");
             break;
+        }
     }
     std::string body = f.body >= 0 ? ", body " + std::to_string(f.body) : std::string();
     return "particle id " + std::to_string(f.id) + " (" + particleKindName(f.kind) + body + ") has " + buf +
            " [field " + faultFieldName(f.field) + "] at position " + vectorText(f.position);
+}
+
+// "Energy audits (...): fluid at most 0.0312 (t = 0.1), solid ..."
+void printEnergyAuditMargins(const EnergyAuditMargins& m)
+{
+    std::string text;
+    for (const auto& [name, largest, at] : {std::tuple{"fluid", m.fluid, m.fluidTime}, std::tuple{"solid", m.solid, m.solidTime}})
+    {
+        if (largest < 0) continue;
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "%s%s at most %.3g (t = %.6g)", text.empty() ? "" : ", ", name, largest, at);
+        text += buf;
+    }
+    if (!text.empty())
+        std::printf("Energy audits, kinetic energy / (%g x the energy given + floor), a run stops above 1: %s\n",
+                    EnergyAudit::factor, text.c_str());
 }
 
 // The health check failed after a step: stop without writing the bad state.
@@ -539,7 +565,10 @@ void runSolver(const SolverOptions& options)
     const double wall = secondsSince(wall0);
     const long steps = index - startIndex;
     if (steps > 0)
+    {
         std::printf("\n%ld steps in %.3f s: %.3e particle-steps/s\n", steps, wall,
                     double(engine->particleCount()) * steps / wall);
+        printEnergyAuditMargins(engine->energyAuditMargins());
+    }
 }
 }

@@ -3,6 +3,7 @@
 // GPU run the same arithmetic.
 #pragma once
 #include "couplingPasses.H"
+#include "energyAudit.H"
 #include "fluidRates.H"
 #include "integration/predictorCorrector.H"
 #include "particleEngine.H"
@@ -248,11 +249,12 @@ public:
             fields_.reorder(order);
         });
         if (solid_) timed("solidLists", [&] { solid_->afterSort(fields_); });
-        if (solid_ && !audit_.started) startSolidEnergyAudit();
+        if (solid_ && !solidAudit_.started) startSolidEnergyAudit();
         const MotionView m = motion();
         const StartView s = startView();
         const RateView r = rates();
         if (weaklyCompressible()) selectParticles(m, r);
+        if (weaklyCompressible() && !fluidAudit_.started) startFluidEnergyAudit();
         if (wallContact_) findWallContacts(m);
         const FluidPredictorCorrector scheme{real(deltaT)};
         const bool subCycled = subCycling();
@@ -296,7 +298,8 @@ public:
         checked_ = false;
         timed("healthCheck", [&] {
             checkHealth();
-            if (solid_) auditSolidEnergy(deltaT);
+            const double waterPower = solid_ ? auditSolidEnergy(deltaT) : 0;
+            if (weaklyCompressible()) auditFluidEnergy(deltaT, waterPower);
         });
     }
 
@@ -304,7 +307,8 @@ public:
     {
         if (!checked_) checkHealth();
         if (health_.fault != engineDetail::HealthSummary::noFault) return describeFault(health_.fault);
-        if (audit_.fault != engineDetail::HealthSummary::noFault) return describeFault(audit_.fault);
+        for (const EnergyAudit* a : {&solidAudit_, &fluidAudit_})
+            if (a->fault != EnergyAudit::noFault) return describeFault(a->fault);
         return std::nullopt;
     }
 
@@ -323,6 +327,11 @@ public:
 
     void download(ParticleFields& host) override { fields_.download(host); }
     void download(ParticleFields& host, const std::vector<std::string>& names) override { fields_.download(host, names); }
+
+    EnergyAuditMargins energyAuditMargins() const override
+    {
+        return {solidAudit_.largest, solidAudit_.largestAt, fluidAudit_.largest, fluidAudit_.largestAt};
+    }
 
     void enableTimings(bool on) override { timing_ = on; timings_.clear(); }
     const StageTimings& timings() const override { return timings_; }
@@ -372,6 +381,13 @@ private:
             const engineDetail::MotionView m = motion();
             keep_.resize(fields_.count());
             Exec::forEach(fields_.count(), engineDetail::MarkInside{m.x, m.y, m.z, box_, keep_.data()});
+            if (fluidAudit_.started && now.byKind[int(ParticleKind::fluid)] > 0)
+            {
+                const fluidPasses::FluidEnergySummary e = Exec::transformReduce(
+                    fields_.count(), fluidPasses::LeavingFluidEnergy{fluidEnergyTerms(), m.kind, keep_.data()},
+                    fluidPasses::FluidEnergySummary{}, fluidPasses::CombineFluidEnergy{});
+                fluidAudit_.reference -= e.kinetic + e.potential;  // energyAudit.H
+            }
             fields_.compact(keep_.data());
             resizeWorkArrays();
         });
@@ -386,42 +402,82 @@ private:
         return v;
     }
 
-    // The solid's energy audit (a health rule for solids, not in the paper):
-    // the solid's kinetic energy K may not exceed energyAuditFactor times the
-    // energy it was given, E0 + W: its kinetic and elastic energy at the start
-    // and the work W = int P dt of the loads on it (gravity, traction zones,
-    // the water; P at the ends of each step, trapezoidal rule). A stable solid
-    // has K <= E0 + W (its elastic energy is >= 0, fracture and artificial
-    // viscosity dissipate); an unstable one (a step above the solid's limit)
-    // gains energy from nowhere, which a fracturing solid turns into
-    // fragments long before any speed runs away. K below the floor
-    // 1/2 M (1e-4 c_L)^2 (M the solid's mass) is not judged.
+    // The solid's energy audit (energyAudit.H): K <= 2 (E0 + int P dt) + floor,
+    // P the power of gravity, traction zones and water on the solid; floor
+    // 1/2 M (1e-4 c_L)^2, M the solid's mass. Returns the water's part of P.
     void startSolidEnergyAudit()
     {
         const solidPasses::SolidEnergySummary e = solid_->energy(fields_, time_, nullptr, true);
-        audit_.started = true;
-        audit_.supplied = e.kinetic + e.elastic;
-        audit_.power = e.power;
         const double c = 1e-4 * settings_.maxSolidWaveSpeed();
-        audit_.floor = 0.5 * e.mass * c * c;
+        solidAudit_.start(e.kinetic + e.elastic, e.power, 0.5 * e.mass * c * c);
     }
 
-    void auditSolidEnergy(double deltaT)
+    double auditSolidEnergy(double deltaT)
     {
         const solidPasses::SolidEnergySummary e =
             solid_->energy(fields_, time_, coupled_ ? fields_.template get<real>(fieldName::fluidForce) : nullptr, false);
-        audit_.supplied += 0.5 * (audit_.power + e.power) * deltaT;
-        audit_.power = e.power;
-        audit_.kinetic = e.kinetic;
-        audit_.fault = engineDetail::HealthSummary::noFault;
-        if (e.kinetic > energyAuditFactor * audit_.supplied + audit_.floor)
-        {
-            const std::size_t i = solid_->fastest(fields_);
-            const std::uint64_t id = fields_.has(fieldName::id)
-                                         ? std::uint64_t(valueAt(fields_.template get<std::int64_t>(fieldName::id), i))
-                                         : std::uint64_t(i);
-            audit_.fault = (id << 3) | std::uint64_t(FaultField::solidEnergy);
-        }
+        solidAudit_.integrate(e.power, deltaT);
+        solidAudit_.given = solidAudit_.reference + solidAudit_.work;
+        judge(solidAudit_, e.kinetic, FaultField::solidEnergy, [&] { return solid_->fastest(fields_); });
+        return e.water;
+    }
+
+    // The fluid's energy audit (energyAudit.H): K <= 2 (K0 + Phi0 - Phi -
+    // int P_w dt) + floor, Phi the gravitational and compression energy, P_w
+    // the power of the water on the structure; floor 1/2 M (1e-3 c0)^2, M the
+    // fluid's mass: an rms speed of 1e-3 c0, about 1 % of the flow's speed
+    // scale c0 / 10. The walls of eqs. (9)-(10) do work on the water that no
+    // energy accounts for (the start transient of water at rest, 3e-4 c0 in
+    // the tank); the floor lets it pass. Summed over the fluid list of the
+    // step (valid from the sort to the end of the step).
+    fluidPasses::FluidEnergyTerms fluidEnergyTerms()
+    {
+        const engineDetail::MotionView m = motion();
+        const Material& water = settings_.fluid();
+        // the corner of the domain box where Phi is lowest, so Phi >= 0
+        const Vec3T<double>&g = settings_.gravity, &lo = settings_.domainMin, &hi = settings_.domainMax;
+        const Vec3T<double> datum(g.x < 0 ? lo.x : hi.x, g.y < 0 ? lo.y : hi.y, g.z < 0 ? lo.z : hi.z);
+        return {fluidList_.data(), m.x, m.y, m.z, m.vx, m.vy, m.vz, fields_.template get<real>(fieldName::mass),
+                m.rho, TaitEos(real(water.rho0), real(water.c0)), settings_.gravity, datum};
+    }
+
+    fluidPasses::FluidEnergySummary fluidEnergy()
+    {
+        return Exec::transformReduce(fluidCount_, fluidEnergyTerms(), fluidPasses::FluidEnergySummary{},
+                                     fluidPasses::CombineFluidEnergy{});
+    }
+
+    void startFluidEnergyAudit()
+    {
+        const fluidPasses::FluidEnergySummary e = fluidEnergy();
+        const double c = 1e-3 * settings_.fluid().c0;
+        fluidAudit_.start(e.kinetic + e.potential, 0, 0.5 * e.mass * c * c);
+    }
+
+    void auditFluidEnergy(double deltaT, double waterPower)
+    {
+        const fluidPasses::FluidEnergySummary e = fluidEnergy();
+        fluidAudit_.integrate(waterPower, deltaT);
+        fluidAudit_.given = fluidAudit_.reference - e.potential - fluidAudit_.work;
+        judge(fluidAudit_, e.kinetic, FaultField::fluidEnergy, [&] {
+            const engineDetail::MotionView m = motion();
+            return std::size_t(Exec::transformReduce(fluidCount_, fluidPasses::FluidSpeed{fluidList_.data(), m.vx, m.vy, m.vz},
+                                                     FastestParticle{}, FasterOf{})
+                                   .index);
+        });
+    }
+
+    // the audit's verdict on the kinetic energy K of the new state; a fault
+    // names the particle fastest() returns
+    template <class Fastest> void judge(EnergyAudit& audit, double K, FaultField field, Fastest fastest)
+    {
+        audit.fault = EnergyAudit::noFault;
+        if (!audit.exceeded(K, time_)) return;
+        const std::size_t i = fastest();
+        const std::uint64_t id = fields_.has(fieldName::id)
+                                     ? std::uint64_t(valueAt(fields_.template get<std::int64_t>(fieldName::id), i))
+                                     : std::uint64_t(i);
+        audit.fault = (id << 3) | std::uint64_t(field);
     }
 
     // the host description of the particle a fault key names
@@ -444,9 +500,10 @@ private:
         f.density = valueAt(m.rho, i);
         f.pressure = valueAt(fields_.template get<real>(fieldName::pressure), i);
         f.speedLimit = speedLimit_;
-        f.solidKineticEnergy = audit_.kinetic;
-        f.solidSuppliedEnergy = audit_.supplied;
-        f.energyAuditFactor = energyAuditFactor;
+        const EnergyAudit& audit = f.field == FaultField::fluidEnergy ? fluidAudit_ : solidAudit_;
+        f.auditKineticEnergy = audit.kinetic;
+        f.auditGivenEnergy = audit.given;
+        f.energyAuditFactor = EnergyAudit::factor;
         f.densityLow = densityLow_;
         f.densityHigh = densityHigh_;
         return f;
@@ -715,15 +772,6 @@ private:
     int solidSubSteps_ = 1;                  // per half step, when sub-cycled
     DeviceArray<real, Exec> fluidForceAtN_;  // f^n in solid-list order, when sub-cycled
     double time_ = 0;                        // of the current state (traction ramp)
-    static constexpr double energyAuditFactor = 2;
-    struct SolidEnergyAudit
-    {
-        bool started = false;
-        double supplied = 0;  // E0 + W [J]
-        double power = 0;     // P of the loads at the current state [W]
-        double kinetic = 0;   // K of the current state [J]
-        double floor = 0;     // [J]
-        std::uint64_t fault = engineDetail::HealthSummary::noFault;
-    } audit_;
+    EnergyAudit solidAudit_, fluidAudit_;  // energyAudit.H
 };
 }

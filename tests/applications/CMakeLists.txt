@@ -19,10 +19,10 @@ sph_add_gtest(applicationTests
           functionsTest.cpp
   LIBS sphAppTestSupport
   LABELS regression
-  TIMEOUT 120)
+  TIMEOUT 400)
 
 sph_add_gtest(stabilityTests
   SOURCES stabilityTest.cpp
   LIBS sphAppTestSupport sphSolver
   LABELS regression
-  TIMEOUT 120)
+  TIMEOUT 400)

@@ -16,5 +16,5 @@ if(SPH_BUILD_FUZZER AND CMAKE_CXX_COMPILER_ID MATCHES Clang)
     COMMAND sh -c "rm -rf corpus && cp -r '${CMAKE_CURRENT_SOURCE_DIR}/corpus' corpus && \
 '$<TARGET_FILE:dictionaryFuzzer>' -max_total_time=30 -dict='${CMAKE_CURRENT_SOURCE_DIR}/dictionaryFuzzer.dict' -max_len=4096 -rss_limit_mb=2048 -timeout=10 corpus"
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(dictionaryFuzzer PROPERTIES LABELS unit TIMEOUT 120)
+  set_tests_properties(dictionaryFuzzer PROPERTIES LABELS unit TIMEOUT 400)
 endif()

@@ -7,7 +7,7 @@ sph_add_gtest(paraviewRenderTests
   SOURCES renderStateTest.cpp
   LIBS sphCaseIO
   LABELS unit paraview
-  TIMEOUT 120)
+  TIMEOUT 400)
 target_include_directories(paraviewRenderTests PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/caseIO)
 target_compile_definitions(paraviewRenderTests PRIVATE
   SPH_PVBATCH="${SPH_PVBATCH}"
@@ -23,7 +23,7 @@ sph_add_gtest(paraviewCrackSurfaceTests
           ${PROJECT_SOURCE_DIR}/tests/unit/sampling/crackLattice.cpp
   LIBS sphSampling
   LABELS unit paraview
-  TIMEOUT 120)
+  TIMEOUT 400)
 target_include_directories(paraviewCrackSurfaceTests PRIVATE
   ${PROJECT_SOURCE_DIR}/tests/unit/caseIO ${PROJECT_SOURCE_DIR}/tests/unit/sampling)
 target_compile_definitions(paraviewCrackSurfaceTests PRIVATE

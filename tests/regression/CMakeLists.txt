@@ -26,11 +26,12 @@ sph_add_gtest(regressionTests
     wallContactTest.cpp
   LIBS sphCaseIO sphDictionary
   LABELS regression
-  TIMEOUT 400)
+  TIMEOUT 1500)
 sph_regression_applications(regressionTests)
 
-# The coupled tutorials' coarse variants: 7-9 minutes each on one thread, so
-# they get a timeout of their own and start first.
+# The coupled tutorials' coarse variants: 7-9 minutes each on one thread (the
+# 2-core VM of 2026-12-15; about 25 on the three times slower one of
+# 2026-12-20), so they get a timeout of their own and start first.
 sph_add_gtest(coupledTutorialTests
   SOURCES
     regressionCase.cpp
@@ -38,6 +39,6 @@ sph_add_gtest(coupledTutorialTests
     breakingObstacleTest.cpp
   LIBS sphCaseIO sphDictionary
   LABELS regression
-  TIMEOUT 900
+  TIMEOUT 3000
   COST 1000)
 sph_regression_applications(coupledTutorialTests)

@@ -3,7 +3,7 @@
 cover, run with the executables of $SPH_BUILD_DIR/bin on copies of the
 coarse cases in cases/, judged by the figures of stabilityRun:
 
-    python3 stabilityTest.py [-v] [TankTimeStep|ThinWall|AllSpringsBroken|SolidAboveItsStep|EmptyScene|Plate]
+    python3 stabilityTest.py [-v] [TankTimeStep|ThinWall|AllSpringsBroken|SolidAboveItsStep|WaterWithoutDissipation|EmptyScene|Plate]
 
 (Covered elsewhere, docs/stability.md cites them: a single particle and walls
 without fluid (TinyScene.*), particles leaving the domain (LeavingDomain.*),
@@ -56,6 +56,17 @@ class CaseRun(unittest.TestCase):
         words = read(os.path.join(self.case, "postProcessing", "stability", "stability.metric")).split()
         return rc, log, {k: float(v) for k, v in zip(words[0::2], words[1::2])}
 
+    def audit_stop(self, log, phase):
+        """(kinetic energy, energy given, step, time, last good state) of the
+        energy audit's stop of phase 'solid' or 'fluid' in the solver's log"""
+        m = re.search(r"FATAL ERROR: Unstable solution\s*\n\s*particle id [0-9]+ \(%s, body 0\) has the largest "
+                      r"speed of the %s, .* while the %s's kinetic energy (\S+) J is above 2 times the energy it "
+                      r"was given, (\S+) J .*\[field %s energy\] at position \([^)]*\) after step ([0-9]+) "
+                      r"\(t = ([0-9.e-]+)\)\. This state was not written; the last good state is time (\S+) \(step"
+                      % ((phase,) * 4), log)
+        self.assertIsNotNone(m, log)
+        return float(m.group(1)), float(m.group(2)), int(m.group(3)), float(m.group(4)), m.group(5)
+
     def times(self):
         """The case's written time folder names, by time."""
         names = [d for d in os.listdir(self.case) if os.path.isfile(os.path.join(self.case, d, "particles.h5"))]
@@ -80,6 +91,10 @@ class TankTimeStep(CaseRun):
         self.assertEqual(f["removed"], 0)
         self.assertEqual(f["water_nonFinite"], 0)
         self.assertEqual(f["water_samples"], 61)  # every 10 of 600 steps, and the first
+        # the fluid's energy audit: the start transient stays below its floor
+        audit = re.search(r"^Energy audits, .*: fluid at most (\S+) \(t = ", log, re.M)
+        self.assertIsNotNone(audit, log)
+        self.assertLess(float(audit.group(1)), 0.2)
 
     def test_fiveTimesThePredictedLimitStopsWithTheDiagnosticAndKeepsTheLastGoodState(self):
         # docs/stability.md: 4.5x runs 3 s, 5x stops within 0.3 s
@@ -91,7 +106,7 @@ class TankTimeStep(CaseRun):
         self.assertEqual(rc, 1, log)
         self.assertIn("(allowDeltaTAboveLimit yes: running anyway, 5 times the limit)", log)
         m = re.search(r"FATAL ERROR: Unstable solution\s*\n\s*particle id ([0-9]+) \(fluid, body 0\) has .*\[field "
-                      r"(position|velocity|speed|density|pressure)\] at position \([^)]*\) after step ([0-9]+) "
+                      r"(position|velocity|speed|density|pressure|fluid energy)\] at position \([^)]*\) after step ([0-9]+) "
                       r"\(t = ([0-9.e-]+)\)\. This state was not written; the last good state is time (\S+) "
                       r"\(step ([0-9]+),", log)
         self.assertIsNotNone(m, log)
@@ -164,15 +179,10 @@ class SolidAboveItsStep(CaseRun):
         # (at step 50 of 226 on the CPU), before the fragments fly
         rc, log, f = self.run_at("4.4303e-7")
         self.assertEqual(rc, 1, log)
-        m = re.search(r"FATAL ERROR: Unstable solution\s*\n\s*particle id ([0-9]+) \(solid, body 0\) has the largest "
-                      r"speed of the solid, .* while the solid's kinetic energy (\S+) J is above 2 times the energy it "
-                      r"was given, (\S+) J .*\[field solid energy\] at position \([^)]*\) after step ([0-9]+) "
-                      r"\(t = [0-9.e-]+\)\. This state was not written; the last good state is time (\S+) \(step", log)
-        self.assertIsNotNone(m, log)
-        kinetic, supplied, step = float(m.group(2)), float(m.group(3)), int(m.group(4))
+        kinetic, supplied, step, _, good_name = self.audit_stop(log, "solid")
         self.assertGreater(kinetic, 2 * supplied)
         self.assertLess(step, 100)
-        self.assertEqual(self.times()[-1], m.group(5))
+        self.assertEqual(self.times()[-1], good_name)
         self.assertNotIn("\nEnd\n", log)
 
     def test_twiceThePredictedLimitRunsToTheEnd(self):
@@ -190,6 +200,32 @@ class SolidAboveItsStep(CaseRun):
         self.assertGreater(f["crackSample_damagedFraction"], 0.03)
         self.assertLess(f["crackSample_damagedFraction"], 0.1)
         self.assertLessEqual(f["crackSample_fragments"], 2)
+
+
+class WaterWithoutDissipation(CaseRun):
+    def test_theSlowGrowthAtRestStopsOnTheFluidEnergyAudit(self):
+        # docs/stability.md: the tank without density diffusion and artificial
+        # viscosity grows a spurious motion past 1 % of sqrt(g H) at 1.95 s
+        # that no other health rule catches. The fluid's energy audit stops it
+        # once the water's kinetic energy passes 1/2 M (1e-3 c0)^2 (its floor:
+        # the water at rest has released no energy to move with), at 2.51 s on
+        # the CPU; the default scheme stays below a tenth of the bound
+        # (TankTimeStep, docs/stability.md)
+        self.copy("tank")
+        self.set("system/sphSchemes", "densityDiffusion/delta", "0")
+        self.set("system/sphSchemes", "artificialViscosity/beta1", "0")
+        self.set("system/controlDict", "endTime", "3.5")
+        rc, log, f = self.run_case()
+        self.assertEqual(rc, 1, log)
+        kinetic, given, _, t, good_name = self.audit_stop(log, "fluid")
+        # the floor of the tank's 1.6 kg of water at c0 = 15 m/s: 1.8e-4 J
+        floor = 0.5 * 200 * 1000 * DP_TANK ** 3 * (1e-3 * 15) ** 2
+        self.assertGreater(kinetic, 2 * max(given, 0) + floor)
+        self.assertLess(kinetic, 2 * max(given, 0) + 1.1 * floor, "stopped in the step it passed the bound")
+        self.assertGreater(t, 1.5)
+        self.assertLess(t, 3.5)
+        self.assertEqual(self.times()[-1], good_name)
+        self.assertNotIn("\nEnd\n", log)
 
 
 class EmptyScene(CaseRun):

@@ -8,6 +8,6 @@ foreach(group ParetoFront DictionaryText StudyRuns BadStudies)
     COMMAND ${SPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/studyTest.py -v ${group}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(sphStudy.${group} PROPERTIES
-    LABELS unit TIMEOUT 120
+    LABELS unit TIMEOUT 400
     ENVIRONMENT "SPH_BUILD_DIR=${PROJECT_BINARY_DIR};OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
 endforeach()

@@ -7,7 +7,7 @@ sph_add_gtest(tutorialTests
   SOURCES damBreak3DRenderTest.cpp tutorialDictionariesTest.cpp
   LIBS sphAppTestSupport
   LABELS tutorial paraview
-  TIMEOUT 180)
+  TIMEOUT 600)
 target_compile_definitions(tutorialTests PRIVATE
   SPH_PVBATCH="${SPH_PVBATCH}"
   SPH_XVFB_RUN="${SPH_XVFB_RUN}"

@@ -8,5 +8,6 @@ sph_add_gtest(fluidUnitTests
     timeStepLimitsTest.cpp
     predictorCorrectorTest.cpp
     fluidSumsTest.cpp
+    fluidEnergyTest.cpp
   LIBS sphCore
   LABELS unit)
