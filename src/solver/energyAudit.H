@@ -18,6 +18,7 @@
 #pragma once
 #include "fluid/fluidEnergy.H"
 #include "fluid/taitEos.H"
+#include "solid/solidEnergy.H"
 #include "sphCore/neighbourGrid.H"
 #include "sphCore/particleKind.H"
 #include <cstdint>
@@ -39,12 +40,9 @@ struct EnergyAudit
     std::uint64_t fault = noFault;
     double largest = -1, largestAt = 0;  // the largest K / bound so far and its time (-1: never judged)
 
+    // once, at the first step
     void start(double referenceEnergy, double powerNow, double floorEnergy)
     {
-        const double l = largest, at = largestAt;  // a restart keeps them
-        *this = EnergyAudit{};
-        largest = l;
-        largestAt = at;
         started = true;
         reference = referenceEnergy;
         power = powerNow;
@@ -112,7 +110,7 @@ struct FluidEnergyTerms
         const double m = mass[i];
         const Vec3T<double> v(vx[i], vy[i], vz[i]);
         const Vec3T<double> fromDatum = Vec3T<double>(x[i], y[i], z[i]) - datum;
-        return {0.5 * m * dot(v, v),
+        return {kineticEnergy(m, v),
                 potentialEnergy(m, gravity, fromDatum) + m * compressionEnergyPerMass(eos, rho[i]), m};
     }
 };
