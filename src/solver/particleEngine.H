@@ -130,6 +130,8 @@ public:
     virtual RemovedParticles takeRemoved() = 0;
     // largest particle speed (from the same fused reduction as fault())
     virtual double maxSpeed() = 0;
+    // largest fluid density (same reduction; 0 without fluid particles)
+    virtual double maxFluidDensity() = 0;
     // how close each energy audit came to its bound so far
     virtual EnergyAuditMargins energyAuditMargins() const = 0;
     // copy the whole state to the host (for output)

@@ -3,6 +3,7 @@
 #include "caseIO/timeDirectories.H"
 #include "caseIO/xdmfSeries.H"
 #include "energyAudit.H"
+#include "fluid/taitEos.H"
 #include "fluid/timeStepLimits.H"
 #include "particleEngine.H"
 #include "sampling/solverFunctions.H"
@@ -326,25 +327,49 @@ double acousticCourant(const TimeControl& tc)
     return tc.adjustTimeStep ? tc.maxCo : TimeStepLimitsT<double>::acousticCoefficient;
 }
 
-// Stability limits of the scene at the current largest speed (fluidRates.H
+bool hasWater(const SolverSettings& s)
+{
+    return s.fluidModel == FluidModel::weaklyCompressible && s.fluidMaterial >= 0;
+}
+
+// The speeds of the acoustic limit in the current state: the largest particle
+// speed |v|max and the water's sound speed, c0 or (courantSoundSpeed local)
+// the largest local Tait sound speed c(rho_max), never below c0; 0 without water.
+struct SignalSpeeds
+{
+    double maxSpeed = 0;
+    double fluidSoundSpeed = 0;
+};
+
+SignalSpeeds signalSpeeds(const TimeControl& tc, const SolverSettings& s, ParticleEngine& engine)
+{
+    SignalSpeeds v{engine.maxSpeed(), hasWater(s) ? s.fluid().c0 : 0.0};
+    if (hasWater(s) && tc.courantSoundSpeed == CourantSoundSpeed::local)
+        v.fluidSoundSpeed = std::max(v.fluidSoundSpeed, TaitEosT<double>(s.fluid().rho0, s.fluid().c0)
+                                                            .soundSpeed(engine.maxFluidDensity()));
+    return v;
+}
+
+// Stability limits of the scene at the current signal speeds (fluidRates.H
 // and solidPasses.H physics); +infinity where a phase or cause is absent. The
-// acoustic limit takes the fastest wave: the fluid's c0 or a solid's
+// acoustic limit takes the fastest wave: the water's sound speed or a solid's
 // longitudinal wave speed sqrt((K + 4 mu/3) / rho0).
 // With solid sub-cycling (only allowed with water) the acoustic limit is the
 // water's, and at most the solid's times 2 maxSubSteps (solidSubSteps()).
-TimeStepLimitsT<double> stepLimits(const SolverSettings& s, double maxSpeed)
+TimeStepLimitsT<double> stepLimits(const SolverSettings& s, const SignalSpeeds& v)
 {
     const double inf = std::numeric_limits<double>::infinity();
-    const bool fluid = s.fluidModel == FluidModel::weaklyCompressible && s.fluidMaterial >= 0;
+    const bool fluid = hasWater(s);
     const double solidWave = s.maxSolidWaveSpeed();
     if (!fluid && solidWave == 0) return {inf, inf, inf};
     const bool subCycled = s.solid.subCycling && solidWave > 0;
-    const double c = subCycled ? s.fluid().c0 : std::max(fluid ? s.fluid().c0 : 0.0, solidWave);
+    const double c = subCycled ? v.fluidSoundSpeed : std::max(v.fluidSoundSpeed, solidWave);
     const double mu = fluid && s.viscous ? s.fluid().mu : 0.0;
-    auto l = TimeStepLimitsT<double>::compute(s.h(), c, maxSpeed, mu, fluid ? s.fluid().rho0 : 1.0, norm(s.gravity));
+    auto l = TimeStepLimitsT<double>::compute(s.h(), c, v.maxSpeed, mu, fluid ? s.fluid().rho0 : 1.0,
+                                              norm(s.gravity));
     if (subCycled)
         l.acoustic = std::min(l.acoustic, 2.0 * s.solid.maxSubSteps *
-                                              solidAcousticLimit(s, maxSpeed, TimeStepLimitsT<double>::acousticCoefficient));
+                                              solidAcousticLimit(s, v.maxSpeed, TimeStepLimitsT<double>::acousticCoefficient));
     return l;
 }
 
@@ -359,15 +384,15 @@ int solidSubSteps(const TimeControl& tc, const SolverSettings& s, double deltaT,
 }
 
 // A fixed deltaT above a limit is refused before the first step.
-void checkFixedDeltaT(const TimeControl& tc, const SolverSettings& s, double maxSpeed)
+void checkFixedDeltaT(const TimeControl& tc, const SolverSettings& s, const SignalSpeeds& v)
 {
-    const auto l = stepLimits(s, maxSpeed);
+    const auto l = stepLimits(s, v);
     using L = TimeStepLimitsT<double>;
     struct Named { const char* name; double limit, coefficient; const char* formula; };
     const Named all[3] = {
         {"acoustic", l.acoustic, L::acousticCoefficient,
          s.solid.subCycling ? "C h / (c0 + |v|max), at most 2 maxSubSteps C h / (c_L + |v|max) with solid sub-cycling"
-                            : "C h / (c + |v|max), c: c0 or the solid's wave speed"},
+                            : "C h / (c + |v|max), c: the water's sound speed or the solid's wave speed"},
         {"viscous", l.viscous, L::viscousCoefficient, "C rho0 h^2 / mu"},
         {"body-force", l.bodyForce, L::bodyForceCoefficient, "C sqrt(h / |g|)"}};
     for (const Named& n : all)
@@ -386,22 +411,26 @@ void checkFixedDeltaT(const TimeControl& tc, const SolverSettings& s, double max
 
 // The adjustable step: the smallest limit, the acoustic one scaled by maxCo
 // instead of its default coefficient.
-double adjustedDeltaT(const TimeControl& tc, const SolverSettings& s, double maxSpeed)
+double adjustedDeltaT(const TimeControl& tc, const SolverSettings& s, const SignalSpeeds& v)
 {
-    const auto l = stepLimits(s, maxSpeed);
+    const auto l = stepLimits(s, v);
     const double acoustic = l.acoustic / TimeStepLimitsT<double>::acousticCoefficient * tc.maxCo;
     double dt = std::min({acoustic, l.viscous, l.bodyForce, tc.maxDeltaT});
     if (!std::isfinite(dt)) dt = tc.deltaT;
     return dt;
 }
 
+// localSoundSpeed: the water's sound speed of the acoustic limit, printed
+// last when courantSoundSpeed is local (0: not printed)
 void printProgress(double t, long step, double dt, double maxSpeed, double wallPerStep, std::size_t particles,
-                   double remaining)
+                   double remaining, double localSoundSpeed)
 {
     const double rate = wallPerStep > 0 ? double(particles) / wallPerStep : 0;
     std::printf("Time = %-12.6g step = %-8ld deltaT = %-10.4g |v|max = %-10.4g wall/step = %8.3f ms  "
-                "particle-steps/s = %9.3e  ETA = %.0f s\n",
+                "particle-steps/s = %9.3e  ETA = %.0f s",
                 t, step, dt, maxSpeed, 1e3 * wallPerStep, rate, std::max(remaining, 0.0));
+    if (localSoundSpeed > 0) std::printf("  c = %.4g m/s", localSoundSpeed);
+    std::printf("\n");
     std::fflush(stdout);
 }
 
@@ -460,12 +489,17 @@ void runSolver(const SolverOptions& options)
     std::printf("Device memory: %.1f MiB (%.1f bytes/particle)\n\n", engine->deviceBytes() / 1048576.0,
                 double(engine->deviceBytes()) / double(std::max<std::size_t>(initial.count(), 1)));
 
-    double dt = tc.adjustTimeStep ? std::min(tc.deltaT, adjustedDeltaT(tc, settings, engine->maxSpeed())) : tc.deltaT;
-    if (!tc.adjustTimeStep) checkFixedDeltaT(tc, settings, engine->maxSpeed());
+    const SignalSpeeds startSpeeds = signalSpeeds(tc, settings, *engine);
+    double dt = tc.adjustTimeStep ? std::min(tc.deltaT, adjustedDeltaT(tc, settings, startSpeeds)) : tc.deltaT;
+    if (!tc.adjustTimeStep) checkFixedDeltaT(tc, settings, startSpeeds);
     {
-        const auto l = stepLimits(settings, engine->maxSpeed());
+        const auto l = stepLimits(settings, startSpeeds);
         std::printf("Time step limits: acoustic %.4g s, viscous %.4g s, body force %.4g s; deltaT %g%s\n",
                     l.acoustic, l.viscous, l.bodyForce, dt, tc.adjustTimeStep ? " (adjustable)" : " (fixed)");
+        if (hasWater(settings) && tc.courantSoundSpeed == CourantSoundSpeed::local)
+            std::printf("Acoustic limit with the local sound speed: the largest c(rho) of the water, at least c0 = "
+                        "%g m/s (now %.4g m/s)\n",
+                        settings.fluid().c0, startSpeeds.fluidSoundSpeed);
         if (settings.solid.subCycling)
             std::printf("Solid sub-cycling: %d solid steps in each half of this step, at most %d (the solid's "
                         "own limit, C h / (c_L + |v|max) with C = %g)\n",
@@ -514,7 +548,7 @@ void runSolver(const SolverOptions& options)
     {
         if (tc.adjustTimeStep)
         {
-            dt = schedule.adjust(t, adjustedDeltaT(tc, settings, engine->maxSpeed()));
+            dt = schedule.adjust(t, adjustedDeltaT(tc, settings, signalSpeeds(tc, settings, *engine)));
             dt = std::min(dt, tc.endTime - t);
         }
         engine->setTime(t);
@@ -545,7 +579,9 @@ void runSolver(const SolverOptions& options)
         {
             const double perStep = sincePrint / double(stepsSincePrint);
             const double stepsLeft = (tc.endTime - t) / dt;
-            printProgress(t, index, dt, engine->maxSpeed(), perStep, engine->particleCount(), stepsLeft * perStep);
+            const SignalSpeeds v = signalSpeeds(tc, settings, *engine);
+            printProgress(t, index, dt, v.maxSpeed, perStep, engine->particleCount(), stepsLeft * perStep,
+                          tc.courantSoundSpeed == CourantSoundSpeed::local ? v.fluidSoundSpeed : 0.0);
             if (removedSincePrint.total()) printRemoved(removedSincePrint, removedTotal);
             removedSincePrint = RemovedParticles{};
             lastPrint = Clock::now();

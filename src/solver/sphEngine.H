@@ -111,13 +111,14 @@ struct DomainBox
 };
 
 // What the health reduction gives for a set of particles: the smallest fault
-// key (id << 3 | FaultField; noFault when healthy), the largest |v|^2, and the
-// count of particles outside the domain by kind.
+// key (id << 3 | FaultField; noFault when healthy), the largest |v|^2, the
+// largest fluid density, and the count of particles outside the domain by kind.
 struct HealthSummary
 {
     static constexpr std::uint64_t noFault = ~std::uint64_t(0);
     std::uint64_t fault = noFault;
     real speed2 = 0;
+    real fluidDensity = 0;
     std::uint32_t outside[numParticleKinds] = {};
 };
 
@@ -128,6 +129,7 @@ struct CombineHealth
         HealthSummary r;
         r.fault = a.fault < b.fault ? a.fault : b.fault;
         r.speed2 = a.speed2 > b.speed2 ? a.speed2 : b.speed2;
+        r.fluidDensity = a.fluidDensity > b.fluidDensity ? a.fluidDensity : b.fluidDensity;
         for (int k = 0; k < numParticleKinds; ++k) r.outside[k] = a.outside[k] + b.outside[k];
         return r;
     }
@@ -149,6 +151,7 @@ struct CheckHealth
         s.speed2 = v2;
         const int k = kind[i];
         if (k >= 0 && k < numParticleKinds && !box.contains(x[i], y[i], z[i])) s.outside[k] = 1;
+        if (k == int(ParticleKind::fluid) && finite(rho[i])) s.fluidDensity = rho[i];
         FaultField f;
         if (!finite(x[i]) || !finite(y[i]) || !finite(z[i])) f = FaultField::position;
         else if (!finite(vx[i]) || !finite(vy[i]) || !finite(vz[i])) f = FaultField::velocity;
@@ -323,6 +326,12 @@ public:
     {
         if (!checked_) checkHealth();
         return std::sqrt(double(health_.speed2));
+    }
+
+    double maxFluidDensity() override
+    {
+        if (!checked_) checkHealth();
+        return double(health_.fluidDensity);
     }
 
     void download(ParticleFields& host) override { fields_.download(host); }

@@ -7,6 +7,12 @@ namespace sph
 {
 enum class StartFrom { startTime, firstTime, latestTime };
 enum class WriteControl { timeStep, runTime, adjustableRunTime };
+// the fluid's sound speed in the acoustic limit (timeStepLimits.H):
+//   reference  c0, the paper's and Adami et al.'s choice
+//   local      the largest local Tait sound speed c(rho) = c0 (rho/rho0)^3 of
+//              the fluid particles (taitEos.H), at least c0: a compressed
+//              splash particle then gets the step its own waves need
+enum class CourantSoundSpeed { reference, local };
 
 struct TimeControl
 {
@@ -20,6 +26,7 @@ struct TimeControl
     // instead of being refused: for measuring where a scheme really breaks
     bool allowDeltaTAboveLimit = false;
     double maxCo = 0.25;        // acoustic Courant number when adjustTimeStep
+    CourantSoundSpeed courantSoundSpeed = CourantSoundSpeed::reference;
     double maxDeltaT = 1e300;
     WriteControl writeControl = WriteControl::runTime;
     double writeInterval = 0;   // steps (timeStep) or seconds (runTime)

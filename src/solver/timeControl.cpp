@@ -10,7 +10,7 @@ TimeControl TimeControl::read(const std::string& caseDir)
     d.checkKeywords({"application", "startFrom", "startTime", "stopAt", "endTime", "deltaT", "writeControl",
                      "writeInterval", "purgeWrite", "writeFormat", "writePrecision", "timePrecision",
                      "adjustTimeStep", "maxCo", "maxDeltaT", "functions", "runTimeModifiable",
-                     "allowDeltaTAboveLimit"});
+                     "allowDeltaTAboveLimit", "courantSoundSpeed"});
     TimeControl tc;
     const std::string sf = d.getChoiceOr("startFrom", {"startTime", "firstTime", "latestTime"}, "latestTime");
     tc.startFrom = sf == "startTime" ? StartFrom::startTime
@@ -25,6 +25,8 @@ TimeControl TimeControl::read(const std::string& caseDir)
     tc.allowDeltaTAboveLimit = d.getBoolOr("allowDeltaTAboveLimit", false);
     tc.maxCo = d.getScalarOr("maxCo", tc.maxCo);
     if (!(tc.maxCo > 0 && tc.maxCo <= 1)) d.fail("maxCo", "maxCo must be in (0, 1]");
+    tc.courantSoundSpeed = d.getChoiceOr("courantSoundSpeed", {"reference", "local"}, "reference") == "local"
+                               ? CourantSoundSpeed::local : CourantSoundSpeed::reference;
     tc.maxDeltaT = d.getScalarOr("maxDeltaT", tc.maxDeltaT, &dimTime);
     const std::string wc = d.getChoiceOr("writeControl", {"timeStep", "runTime", "adjustableRunTime"}, "runTime");
     tc.writeControl = wc == "timeStep" ? WriteControl::timeStep

@@ -57,6 +57,14 @@ TEST_F(ErrorExit, misspelledControlDictKeywordNamesFileAndLine)
     expectNothingWritten();
 }
 
+TEST_F(ErrorExit, unknownCourantSoundSpeedListsTheValidOnes)
+{
+    writeText(c / "system/controlDict", readText(c / "system/controlDict") + "courantSoundSpeed fastest;\n");
+    const int line = lineStarting(c / "system/controlDict", "courantSoundSpeed");
+    expectFatal(c.sphFsiFoam(), {"courantSoundSpeed", "reference", "local", "system/controlDict:" + std::to_string(line)});
+    expectNothingWritten();
+}
+
 TEST_F(ErrorExit, misspelledSphSchemesKeywordNamesFileAndLine)
 {
     writeText(c / "system/sphSchemes", readText(c / "system/sphSchemes") + "hOverdp 1.3;\n");

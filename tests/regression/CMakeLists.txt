@@ -24,6 +24,7 @@ sph_add_gtest(regressionTests
     oscillatingPlateTest.cpp
     rubberGateTest.cpp
     wallContactTest.cpp
+    loneDropTest.cpp
   LIBS sphCaseIO sphDictionary
   LABELS regression
   TIMEOUT 1500)
