@@ -391,7 +391,7 @@ void checkFixedDeltaT(const TimeControl& tc, const SolverSettings& s, const Sign
     struct Named { const char* name; double limit, coefficient; const char* formula; };
     const Named all[3] = {
         {"acoustic", l.acoustic, L::acousticCoefficient,
-         s.solid.subCycling ? "C h / (c0 + |v|max), at most 2 maxSubSteps C h / (c_L + |v|max) with solid sub-cycling"
+         s.solid.subCycling ? "C h / (c + |v|max), c: the water's sound speed, at most 2 maxSubSteps C h / (c_L + |v|max) with solid sub-cycling"
                             : "C h / (c + |v|max), c: the water's sound speed or the solid's wave speed"},
         {"viscous", l.viscous, L::viscousCoefficient, "C rho0 h^2 / mu"},
         {"body-force", l.bodyForce, L::bodyForceCoefficient, "C sqrt(h / |g|)"}};
