@@ -327,11 +327,6 @@ double acousticCourant(const TimeControl& tc)
     return tc.adjustTimeStep ? tc.maxCo : TimeStepLimitsT<double>::acousticCoefficient;
 }
 
-bool hasWater(const SolverSettings& s)
-{
-    return s.fluidModel == FluidModel::weaklyCompressible && s.fluidMaterial >= 0;
-}
-
 // The speeds of the acoustic limit in the current state: the largest particle
 // speed |v|max and the water's sound speed, c0 or (courantSoundSpeed local)
 // the largest local Tait sound speed c(rho_max), never below c0; 0 without water.
@@ -343,8 +338,8 @@ struct SignalSpeeds
 
 SignalSpeeds signalSpeeds(const TimeControl& tc, const SolverSettings& s, ParticleEngine& engine)
 {
-    SignalSpeeds v{engine.maxSpeed(), hasWater(s) ? s.fluid().c0 : 0.0};
-    if (hasWater(s) && tc.courantSoundSpeed == CourantSoundSpeed::local)
+    SignalSpeeds v{engine.maxSpeed(), s.hasWater() ? s.fluid().c0 : 0.0};
+    if (s.hasWater() && tc.courantSoundSpeed == CourantSoundSpeed::local)
         v.fluidSoundSpeed = std::max(v.fluidSoundSpeed, TaitEosT<double>(s.fluid().rho0, s.fluid().c0)
                                                             .soundSpeed(engine.maxFluidDensity()));
     return v;
@@ -359,7 +354,7 @@ SignalSpeeds signalSpeeds(const TimeControl& tc, const SolverSettings& s, Partic
 TimeStepLimitsT<double> stepLimits(const SolverSettings& s, const SignalSpeeds& v)
 {
     const double inf = std::numeric_limits<double>::infinity();
-    const bool fluid = hasWater(s);
+    const bool fluid = s.hasWater();
     const double solidWave = s.maxSolidWaveSpeed();
     if (!fluid && solidWave == 0) return {inf, inf, inf};
     const bool subCycled = s.solid.subCycling && solidWave > 0;
@@ -496,7 +491,7 @@ void runSolver(const SolverOptions& options)
         const auto l = stepLimits(settings, startSpeeds);
         std::printf("Time step limits: acoustic %.4g s, viscous %.4g s, body force %.4g s; deltaT %g%s\n",
                     l.acoustic, l.viscous, l.bodyForce, dt, tc.adjustTimeStep ? " (adjustable)" : " (fixed)");
-        if (hasWater(settings) && tc.courantSoundSpeed == CourantSoundSpeed::local)
+        if (settings.hasWater() && tc.courantSoundSpeed == CourantSoundSpeed::local)
             std::printf("Acoustic limit with the local sound speed: the largest c(rho) of the water, at least c0 = "
                         "%g m/s (now %.4g m/s)\n",
                         settings.fluid().c0, startSpeeds.fluidSoundSpeed);

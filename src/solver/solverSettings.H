@@ -76,6 +76,8 @@ struct SolverSettings
     double beta1 = 0.03, beta2 = 0;   // paper's water values
     int fluidMaterial = -1;        // index of the (single) fluid material, -1 if none
     const Material& fluid() const { return materials.at(std::size_t(fluidMaterial)); }
+    // the scene has weakly compressible water (the fluid passes, its step limits, its audit)
+    bool hasWater() const { return fluidModel == FluidModel::weaklyCompressible && fluidMaterial >= 0; }
     std::vector<Material> materials;     // index = the particles' "material" field
 
     SolidScheme solid;

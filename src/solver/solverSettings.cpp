@@ -237,7 +237,7 @@ SolverSettings readSolverSettings(const std::string& caseDir)
         s.materials.push_back(fm);
     }
     if (s.viscous && s.fluidMaterial >= 0 && s.fluid().mu == 0) s.viscous = false;
-    if (s.solid.subCycling && !(s.fluidModel == FluidModel::weaklyCompressible && s.fluidMaterial >= 0))
+    if (s.solid.subCycling && !s.hasWater())
         schemes.subDict("solid").subDict("subCycling").fail(
             "type", "heldFluidForce sub-cycles the solid inside the steps of the water: it needs a fluid material "
                     "and fluid { type weaklyCompressible; } (use 'type none' otherwise)");

@@ -544,7 +544,7 @@ private:
 
     bool weaklyCompressible() const
     {
-        return settings_.fluidModel == FluidModel::weaklyCompressible && settings_.fluidMaterial >= 0;
+        return settings_.hasWater();
     }
 
     fluidPasses::StateView stateView(const engineDetail::MotionView& m)
