@@ -100,6 +100,7 @@ struct BlockParticlesSpec
     double dp = 0;                         // particle spacing [m]
     SourceLocation dpWhere;
     Box domain;                            // particles outside are removed
+    unsigned periodic = 0;                 // bit k: axis k is periodic, its period the domain's extent
     SourceLocation domainWhere;
     double hOverDp = 1.3;                  // smoothing length / dp (system/sphSchemes)
     Point gravity;                         // [m/s^2] (constant/physicalProperties)

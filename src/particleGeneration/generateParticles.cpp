@@ -86,6 +86,36 @@ std::vector<Point> blockSites(const Box& b, double dp, const std::string& what, 
     return latticeSites(b, dp);
 }
 
+// Along a periodic axis the domain's extent is the period: the lattice must
+// tile it (a whole number of dp, so the spacing across the seam is dp) and
+// it must exceed the kernel support 2h.
+void checkPeriods(const BlockParticlesSpec& spec, double h)
+{
+    for (int k = 0; k < 3; ++k)
+    {
+        if (!(spec.periodic & (1u << k))) continue;
+        const double period = spec.domain.max[k] - spec.domain.min[k], cells = period / spec.dp;
+        const std::string axis(1, "xyz"[k]);
+        if (std::fabs(cells - std::round(cells)) > 1e-6 * std::max(1.0, cells))
+            throw FatalError(badGeometry, "domain: the period along " + axis + " (" + str(period) +
+                                              " m, from 'min' to 'max') must be a whole number of dp = " + str(spec.dp) +
+                                              " (it is " + str(cells) + "), so that the lattice tiles it",
+                             spec.domainWhere);
+        if (!(period > 2 * h))
+            throw FatalError(badGeometry, "domain: the period along " + axis + " (" + str(period) +
+                                              " m) must exceed the kernel support 2h = " + str(2 * h) + " m",
+                             spec.domainWhere);
+    }
+}
+
+// outside the domain across a face that is not periodic
+bool outsideBoundedFace(const Point& p, const Box& domain, unsigned periodic, double tol)
+{
+    for (int k = 0; k < 3; ++k)
+        if (!(periodic & (1u << k)) && (p[k] < domain.min[k] - tol || p[k] > domain.max[k] + tol)) return true;
+    return false;
+}
+
 // depth below the highest face of box along gravity (0 without gravity)
 double depthBelowSurface(const Point& p, const Box& box, const Point& g)
 {
@@ -114,12 +144,14 @@ GeneratedCase generateParticles(const BlockParticlesSpec& spec)
     if (!(spec.hOverDp > 0))
         throw FatalError(badGeometry, "'hOverDp' (smoothing length / dp) must be > 0, got " + str(spec.hOverDp));
     checkBox(spec.domain, "domain", spec.domainWhere);
+    checkPeriods(spec, spec.hOverDp * dp);
     const double tol = 1e-6 * dp;
 
     GeneratedCase out;
     out.dp = dp;
     out.h = spec.hOverDp * dp;
     out.domain = spec.domain;
+    out.periodic = spec.periodic;
     for (const MaterialSpec& m : spec.materials) out.materials.push_back(m.name);
 
     // ---- bodies: fluids, walls, solids ------------------------------------
@@ -207,6 +239,7 @@ GeneratedCase generateParticles(const BlockParticlesSpec& spec)
         BodyBuild& body = bodies[b];
         std::vector<Point> kept;
         kept.reserve(body.sites.size());
+        std::size_t outsideBounded = 0;  // walls across a periodic face are not made, and not missed
         for (const Point& p : body.sites)
         {
             bool removed = false;
@@ -220,7 +253,12 @@ GeneratedCase generateParticles(const BlockParticlesSpec& spec)
                 if (higher && bodies[o].claims(p, tol)) removed = true;
             }
             if (removed) continue;
-            if (!spec.domain.containsClosed(p, tol)) { ++body.info.removedOutsideDomain; continue; }
+            if (!spec.domain.containsClosed(p, tol))
+            {
+                ++body.info.removedOutsideDomain;
+                outsideBounded += outsideBoundedFace(p, spec.domain, spec.periodic, tol);
+                continue;
+            }
             kept.push_back(p);
         }
         if (kept.empty())
@@ -230,8 +268,8 @@ GeneratedCase generateParticles(const BlockParticlesSpec& spec)
                              body.where);
         body.sites.swap(kept);
         body.info.particles = body.sites.size();
-        if (body.info.kind == ParticleKind::wall && body.info.removedOutsideDomain > 0)
-            out.warnings.push_back(body.what + ": " + std::to_string(body.info.removedOutsideDomain) +
+        if (body.info.kind == ParticleKind::wall && outsideBounded > 0)
+            out.warnings.push_back(body.what + ": " + std::to_string(outsideBounded) +
                                    " of its particles lie outside the domain and are not made, so the wall is "
                                    "thinner there than its layers (or missing): widen the domain if the fluid "
                                    "can reach that side");

@@ -59,5 +59,6 @@ struct GeneratedCase
     std::vector<std::string> warnings;  // geometry that is allowed but probably unintended
     double dp = 0, h = 0;
     Box domain;
+    unsigned periodic = 0;              // bit k: axis k is periodic (blockParticlesSpec.H)
 };
 }

@@ -6,7 +6,9 @@
 //
 // system/blockParticlesDict:
 //   dp      0.002;                        // particle spacing [m] (#eval{} allowed)
-//   domain  { min (x y z); max (x y z); } // particles outside are removed
+//   domain  { min (x y z); max (x y z); periodic (y); } // particles outside are removed;
+//             // periodic (optional, any of x y z): the extent along the axis is the period
+//             // (a whole number of dp, over 2h); walls across it are not made
 //   fluid   { column { min (..); max (..); material water; } }
 //   walls   { tank { type box; min (..); max (..); layers 3; openTop yes; material water; } }
 //             // min/max: inner (fluid-side) faces; layers default ceil(2h/dp);

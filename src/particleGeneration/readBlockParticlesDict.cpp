@@ -1,4 +1,5 @@
 #include "readBlockParticlesDict.H"
+#include "periodicAxes.H"
 #include "readInitialVelocity.H"
 #include "dictionary/dictionary.H"
 #include <filesystem>
@@ -66,8 +67,9 @@ BlockParticlesSpec readBlockParticlesDict(const std::string& caseDir)
     spec.dp = top.getScalar("dp", &dimLength);
     spec.dpWhere = top.entry("dp").where;
     const Dictionary& domain = top.subDict("domain");
-    domain.checkKeywords({"min", "max"});
+    domain.checkKeywords({"min", "max", "periodic"});
     spec.domain = readBox(domain);
+    spec.periodic = readPeriodicAxes(domain);
     spec.domainWhere = domain.where();
 
     readMaterials(caseDir, spec);

@@ -124,17 +124,20 @@ struct FlagNearBoundary
     const std::uint8_t* cellHasFluid;
     std::uint8_t* nearBoundary;
     CellIndex* flag;
+    struct AnyFluidCell
+    {
+        const std::uint8_t* cellHasFluid;
+        bool found;
+        SPH_HD void operator()(CellIndex firstCell, CellIndex lastCell, const Vec3&)
+        {
+            for (CellIndex c = firstCell; c <= lastCell && !found; ++c) found = cellHasFluid[c] != 0;
+        }
+    };
     SPH_HD bool fluidAround(std::size_t i) const
     {
-        const int cx = grid.clampCoord(x[i], grid.originX, grid.nx);
-        const int cy = grid.clampCoord(y[i], grid.originY, grid.ny);
-        const int cz = grid.clampCoord(z[i], grid.originZ, grid.nz);
-        const int r = grid.reach;
-        for (int kz = cz > r ? cz - r : 0; kz <= cz + r && kz < grid.nz; ++kz)
-            for (int ky = cy > r ? cy - r : 0; ky <= cy + r && ky < grid.ny; ++ky)
-                for (int kx = cx > r ? cx - r : 0; kx <= cx + r && kx < grid.nx; ++kx)
-                    if (cellHasFluid[(kz * grid.ny + ky) * grid.nx + kx]) return true;
-        return false;
+        AnyFluidCell any{cellHasFluid, false};
+        forEachCellRowAround(grid, x[i], y[i], z[i], any);
+        return any.found;
     }
     SPH_HD void operator()(std::size_t i) const
     {

@@ -1,4 +1,5 @@
 #include "solverRun.H"
+#include "particleGeneration/periodicAxes.H"
 #include "caseIO/stateFile.H"
 #include "caseIO/timeDirectories.H"
 #include "caseIO/xdmfSeries.H"
@@ -483,6 +484,9 @@ void runSolver(const SolverOptions& options)
     std::printf("Backend : %s (%s)\n", engine->backend().c_str(), engine->description().c_str());
     std::printf("Device memory: %.1f MiB (%.1f bytes/particle)\n\n", engine->deviceBytes() / 1048576.0,
                 double(engine->deviceBytes()) / double(std::max<std::size_t>(initial.count(), 1)));
+    if (settings.periodic)
+        std::printf("Periodic along %s: the water wraps into the domain's extent there\n\n",
+                    periodicAxesText(settings.periodic).c_str());
 
     const SignalSpeeds startSpeeds = signalSpeeds(tc, settings, *engine);
     double dt = tc.adjustTimeStep ? std::min(tc.deltaT, adjustedDeltaT(tc, settings, startSpeeds)) : tc.deltaT;

@@ -67,6 +67,7 @@ struct SolverSettings
     int cellsPerSupport = 2;  // neighbour grid cells of edge supportRadius / cellsPerSupport (sphSchemes)
     Vec3T<double> gravity;   // constant/physicalProperties
     Vec3T<double> domainMin, domainMax;  // the neighbour grid covers this box
+    unsigned periodic = 0;   // bit k: axis k is periodic, its period domainMax - domainMin (particleGeneration/periodicAxes.H)
 
     FluidModel fluidModel = FluidModel::weaklyCompressible;
     DensityDiffusion densityDiffusion = DensityDiffusion::fourtakas;  // eq. (5)

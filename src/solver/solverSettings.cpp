@@ -1,5 +1,6 @@
 #include "solverSettings.H"
 #include "dictionary/dictionary.H"
+#include "particleGeneration/periodicAxes.H"
 #include "solid/checkedElasticMaterial.H"
 #include <algorithm>
 #include <cmath>
@@ -137,6 +138,7 @@ SolverSettings readSolverSettings(const std::string& caseDir)
     const Dictionary& domain = blocks.subDict("domain");
     s.domainMin = toVec(domain.getVector("min", &dimLength));
     s.domainMax = toVec(domain.getVector("max", &dimLength));
+    s.periodic = readPeriodicAxes(domain);
     s.tractionRampTime = readTractionRampTime(blocks);
 
     const Dictionary schemes = Dictionary::readFile(caseDir + "/system/sphSchemes");
@@ -199,6 +201,13 @@ SolverSettings readSolverSettings(const std::string& caseDir)
     const Dictionary props = Dictionary::readFile(caseDir + "/constant/physicalProperties");
     props.checkKeywords({"gravity", "materials"});
     s.gravity = toVec(props.getVectorOr("gravity", {0, 0, 0}, &dimAcceleration));
+    // the water's potential energy (its audit) and the hydrostatic start need
+    // a height that a periodic wrap does not change
+    const double g[3] = {s.gravity.x, s.gravity.y, s.gravity.z};
+    for (int k = 0; k < 3; ++k)
+        if ((s.periodic & (1u << k)) && g[k] != 0)
+            props.fail("gravity", std::string("gravity has a component along the periodic axis ") + "xyz"[k] +
+                                      " (system/blockParticlesDict, domain/periodic); it must be normal to the periodic axes");
     const Dictionary& mats = props.subDict("materials");
     for (const std::string& name : mats.keys())
     {

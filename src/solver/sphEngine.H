@@ -100,13 +100,44 @@ struct AdvanceHalfStep
 // false for NaN and +-inf (IEEE: v - v is 0 exactly for every finite v)
 SPH_HD SPH_INLINE bool finite(real v) { return v - v == real(0); }
 
-// The domain box of the case (closed), where particles may be.
+// The domain box of the case (closed), where particles may be. A periodic
+// axis has no faces to leave through: the water is wrapped into the period
+// (WrapIntoPeriod); walls and solids are not (a solid's springs and passes
+// take positions as they are, and its springs do not cross a periodic face),
+// and the neighbour grid clamps one that drifted across a face into the edge
+// cell, where it still finds its neighbours while it is less than a cell out.
 struct DomainBox
 {
-    real loX, loY, loZ, hiX, hiY, hiZ;
+    real lo[3], hi[3];
+    unsigned periodic;  // bit k: axis k is periodic
     SPH_HD bool contains(real x, real y, real z) const
     {
-        return x >= loX && x <= hiX && y >= loY && y <= hiY && z >= loZ && z <= hiZ;
+        const real p[3] = {x, y, z};
+        for (int k = 0; k < 3; ++k)
+            if (!(periodic & (1u << k)) && !(p[k] >= lo[k] && p[k] <= hi[k])) return false;
+        return true;
+    }
+};
+
+// Start of a step on a periodic scene: a water particle that has crossed a
+// periodic face comes back through the opposite one (the neighbour grid sees
+// its images across the face).
+struct WrapIntoPeriod
+{
+    real *x, *y, *z;
+    const std::int8_t* kind;
+    real origin[3], period[3];  // period 0: not periodic
+    SPH_HD void operator()(std::size_t i) const
+    {
+        if (kind[i] != std::int8_t(ParticleKind::fluid)) return;
+        real* p[3] = {x, y, z};
+        for (int k = 0; k < 3; ++k)
+        {
+            if (!(period[k] > 0)) continue;
+            real v = p[k][i] - period[k] * floor((p[k][i] - origin[k]) / period[k]);
+            if (v >= origin[k] + period[k]) v -= period[k];  // round-off at the upper face
+            p[k][i] = v;
+        }
     }
 };
 
@@ -200,7 +231,7 @@ public:
         : settings_(settings),
           grid_(Vec3(real(settings.domainMin.x), real(settings.domainMin.y), real(settings.domainMin.z)),
                 Vec3(real(settings.domainMax.x), real(settings.domainMax.y), real(settings.domainMax.z)),
-                real(settings.supportRadius()), settings.cellsPerSupport)
+                real(settings.supportRadius()), settings.cellsPerSupport, settings.periodic)
     {
         fields_.upload(initial);
         if (hasParticles(initial, ParticleKind::solid)) solid_.emplace(settings, fields_);
@@ -213,9 +244,11 @@ public:
         }
         resizeWorkArrays();
         const double margin = 1e-3 * settings.dp;
-        box_ = {real(settings.domainMin.x - margin), real(settings.domainMin.y - margin),
-                real(settings.domainMin.z - margin), real(settings.domainMax.x + margin),
-                real(settings.domainMax.y + margin), real(settings.domainMax.z + margin)};
+        box_ = {{real(settings.domainMin.x - margin), real(settings.domainMin.y - margin),
+                 real(settings.domainMin.z - margin)},
+                {real(settings.domainMax.x + margin), real(settings.domainMax.y + margin),
+                 real(settings.domainMax.z + margin)},
+                settings.periodic};
         const double inf = std::numeric_limits<double>::infinity();
         const double waveSpeed = std::max(settings.fluidMaterial >= 0 ? settings.fluid().c0 : 0.0,
                                           solid_ ? settings.maxSolidWaveSpeed() : 0.0);
@@ -246,6 +279,7 @@ public:
         removeParticlesOutsideDomain();
         const std::size_t n = fields_.count();
         timed("neighbourSearch", [&] {
+            if (settings_.periodic) wrapIntoPeriod();
             const CellIndex* order = grid_.build(fields_.template get<real>(fieldName::position, 0),
                                                  fields_.template get<real>(fieldName::position, 1),
                                                  fields_.template get<real>(fieldName::position, 2), n);
@@ -402,6 +436,16 @@ private:
         });
         removed_ += now;
         checked_ = false;
+    }
+
+    void wrapIntoPeriod()
+    {
+        const engineDetail::MotionView m = motion();
+        const GridView& g = grid_.view();
+        Exec::forEach(fields_.count(),
+                      engineDetail::WrapIntoPeriod{m.x, m.y, m.z, m.kind,
+                                                   {g.axis[0].origin, g.axis[1].origin, g.axis[2].origin},
+                                                   {g.axis[0].period, g.axis[1].period, g.axis[2].period}});
     }
 
     template <class T> T valueAt(const T* p, std::size_t i) const

@@ -19,11 +19,21 @@
 // entries, CSR style), so
 // the particles of cells a..b are the contiguous range
 // [cellStart[a], cellStart[b + 1]). forEachNeighbour() is device-callable.
+//
+// Periodic axes: along an axis of the PeriodicAxes mask the box's extent is
+// the period P (it must exceed the support). The window always spans the
+// whole period, cut into whole cells of edge P / floor(P / edge) >= edge,
+// and the cells within reach of a particle wrap around: a run of cells past
+// a face continues from the opposite one, its particles seen at x_j + k P
+// (their periodic images). Every image within the support is visited, also
+// when the period is under twice the support. Positions must lie in the
+// period (the solver wraps the water each step, sphEngine.H).
 #pragma once
 #include "deviceArray.H"
 #include "fatalError.H"
 #include "hostDevice.H"
 #include "vec3.H"
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -33,57 +43,128 @@ namespace sph
 {
 using CellIndex = std::uint32_t;
 
-// What a kernel needs to walk the grid (plain pointers, copied by value).
-struct GridView
+// One axis of the grid's window: n cells from origin, of edge
+// 1 / inverseCellSize. On a periodic axis (period > 0) the window is the
+// whole period [origin, origin + period) and the cells wrap around.
+struct GridAxis
 {
-    real originX, originY, originZ;
+    real origin;
     real inverseCellSize;
-    int nx, ny, nz;
-    int reach;                   // cells each side that hold the neighbours
-    const CellIndex* cellStart;  // cellCount + 1 entries: first sorted particle of a cell >= c
+    real period;  // 0: a bounded axis
+    int n;
 
-    SPH_HD int clampCoord(real v, real origin, int n) const
+    SPH_HD int cellOf(real v) const
     {
-        int c = int(floor((v - origin) * inverseCellSize));
+        const int c = int(floor((v - origin) * inverseCellSize));
         return c < 0 ? 0 : (c >= n ? n - 1 : c);
-    }
-    SPH_HD CellIndex cellOf(real x, real y, real z) const
-    {
-        const int cx = clampCoord(x, originX, nx), cy = clampCoord(y, originY, ny), cz = clampCoord(z, originZ, nz);
-        return CellIndex((cz * ny + cy) * nx + cx);
     }
 };
 
+// A run of cells along one axis, contiguous in storage (wrapped indices
+// first..last), whose particles are seen at their position + shift (the
+// periodic image; 0 on a bounded axis).
+struct CellSpan
+{
+    int first, last;
+    real shift;
+};
+
+// What a kernel needs to walk the grid (plain pointers, copied by value).
+struct GridView
+{
+    GridAxis axis[3];
+    int reach;                   // cells each side that hold the neighbours
+    const CellIndex* cellStart;  // cellCount + 1 entries: first sorted particle of a cell >= c
+
+    SPH_HD CellIndex cellOf(real x, real y, real z) const
+    {
+        return CellIndex((axis[2].cellOf(z) * axis[1].n + axis[1].cellOf(y)) * axis[0].n + axis[0].cellOf(x));
+    }
+    // the unwrapped cells a..b within reach of cell c along axis k
+    SPH_HD int lowest(int k, int c) const { return axis[k].period > 0 || c - reach > 0 ? c - reach : 0; }
+    SPH_HD int highest(int k, int c) const
+    {
+        return axis[k].period > 0 || c + reach < axis[k].n ? c + reach : axis[k].n - 1;
+    }
+    // the longest run of cells from unwrapped cell a (at most to b) that is
+    // contiguous in storage
+    SPH_HD CellSpan span(int k, int a, int b) const
+    {
+        const GridAxis& g = axis[k];
+        if (!(g.period > 0)) return {a, b, real(0)};
+        const int wraps = a >= 0 ? a / g.n : -((-a + g.n - 1) / g.n);
+        const int first = a - wraps * g.n;
+        const int last = b - a < g.n - 1 - first ? first + (b - a) : g.n - 1;
+        return {first, last, real(wraps) * g.period};
+    }
+};
+
+// Calls row(firstCell, lastCell, shift) for every run of cells, contiguous in
+// storage, within the grid's reach of the cell of (xi, yi, zi); shift is the
+// periodic image offset (added to the run's particle positions).
+template <class RowVisitor>
+SPH_HD SPH_INLINE void forEachCellRowAround(const GridView& g, real xi, real yi, real zi, RowVisitor& row)
+{
+    const int c[3] = {g.axis[0].cellOf(xi), g.axis[1].cellOf(yi), g.axis[2].cellOf(zi)};
+    for (int az = g.lowest(2, c[2]), bz = g.highest(2, c[2]); az <= bz;)
+    {
+        const CellSpan sz = g.span(2, az, bz);
+        for (int kz = sz.first; kz <= sz.last; ++kz)
+            for (int ay = g.lowest(1, c[1]), by = g.highest(1, c[1]); ay <= by;)
+            {
+                const CellSpan sy = g.span(1, ay, by);
+                for (int ky = sy.first; ky <= sy.last; ++ky)
+                {
+                    const CellIndex rowBase = CellIndex((kz * g.axis[1].n + ky) * g.axis[0].n);
+                    for (int ax = g.lowest(0, c[0]), bx = g.highest(0, c[0]); ax <= bx;)
+                    {
+                        const CellSpan sx = g.span(0, ax, bx);
+                        row(rowBase + CellIndex(sx.first), rowBase + CellIndex(sx.last), Vec3(sx.shift, sy.shift, sz.shift));
+                        ax += sx.last - sx.first + 1;
+                    }
+                }
+                ay += sy.last - sy.first + 1;
+            }
+        az += sz.last - sz.first + 1;
+    }
+}
+
+namespace gridDetail
+{
+template <class Visitor>
+struct NeighbourRow
+{
+    const real *px, *py, *pz;
+    std::size_t i;
+    real xi, yi, zi, r2max;
+    const CellIndex* cellStart;
+    Visitor& visit;
+    SPH_HD void operator()(CellIndex firstCell, CellIndex lastCell, const Vec3& shift)
+    {
+        // the cells of a run are contiguous in sorted order
+        const CellIndex end = cellStart[lastCell + 1];
+        for (CellIndex j = cellStart[firstCell]; j < end; ++j)
+        {
+            if (j == i) continue;  // its own periodic images lie beyond the support (period > support)
+            const real dx = xi - (px[j] + shift.x), dy = yi - (py[j] + shift.y), dz = zi - (pz[j] + shift.z);
+            const real r2 = dx * dx + dy * dy + dz * dz;
+            if (r2 < r2max) visit(std::size_t(j), dx, dy, dz, r2);
+        }
+    }
+};
+}
+
 // Calls visit(j, dx, dy, dz, r2) for every particle j != i within 'radius' of
-// particle i, where (dx,dy,dz) = x_i - x_j and r2 = |x_i - x_j|^2; radius
-// must not exceed the grid's support.
+// particle i, where (dx,dy,dz) = x_i - x_j and r2 = |x_i - x_j|^2 (on a
+// periodic axis x_j is the nearest image, or each image within the radius
+// when the period is under twice the radius); radius must not exceed the
+// grid's support.
 template <class Visitor>
 SPH_HD SPH_INLINE void forEachNeighbour(const GridView& g, const real* px, const real* py, const real* pz,
                                         std::size_t i, real radius, Visitor& visit)
 {
-    const real xi = px[i], yi = py[i], zi = pz[i];
-    const real r2max = radius * radius;
-    const int cx = g.clampCoord(xi, g.originX, g.nx);
-    const int cy = g.clampCoord(yi, g.originY, g.ny);
-    const int cz = g.clampCoord(zi, g.originZ, g.nz);
-    const int r = g.reach;
-    const int kx0 = cx - r > 0 ? cx - r : 0, kx1 = cx + r < g.nx ? cx + r : g.nx - 1;
-    const int kz0 = cz - r > 0 ? cz - r : 0, kz1 = cz + r < g.nz ? cz + r : g.nz - 1;
-    const int ky0 = cy - r > 0 ? cy - r : 0, ky1 = cy + r < g.ny ? cy + r : g.ny - 1;
-    for (int kz = kz0; kz <= kz1; ++kz)
-        for (int ky = ky0; ky <= ky1; ++ky)
-        {
-            // cells kx0..kx1 of one row are contiguous in sorted order
-            const int rowBase = (kz * g.ny + ky) * g.nx;
-            const CellIndex end = g.cellStart[rowBase + kx1 + 1];
-            for (CellIndex j = g.cellStart[rowBase + kx0]; j < end; ++j)
-            {
-                if (j == i) continue;
-                const real dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
-                const real r2 = dx * dx + dy * dy + dz * dz;
-                if (r2 < r2max) visit(std::size_t(j), dx, dy, dz, r2);
-            }
-        }
+    gridDetail::NeighbourRow<Visitor> row{px, py, pz, i, px[i], py[i], pz[i], radius * radius, g.cellStart, visit};
+    forEachCellRowAround(g, px[i], py[i], pz[i], row);
 }
 
 namespace gridDetail
@@ -153,13 +234,18 @@ struct FindCellStarts
 };
 }
 
+// Bit k of a PeriodicAxes mask: axis k (x, y, z) is periodic.
+using PeriodicAxes = unsigned;
+
 template <class Exec>
 class NeighbourGrid
 {
 public:
     // The lattice over the box [lo, hi] of cells of edge >= support / reach:
-    // the neighbours within `support` lie within `reach` cells (1 to 3).
-    NeighbourGrid(Vec3 lo, Vec3 hi, real support, int reach = 1)
+    // the neighbours within `support` lie within `reach` cells (1 to 3). On
+    // an axis of `periodic` the box's extent is the period: it must exceed
+    // the support, and it is cut into whole cells.
+    NeighbourGrid(Vec3 lo, Vec3 hi, real support, int reach = 1, PeriodicAxes periodic = 0)
     {
         if (!(support > 0)) throw FatalError("Bad neighbour grid", "the support radius must be > 0");
         if (reach < 1 || reach > maxReach)
@@ -169,20 +255,36 @@ public:
         // position never puts a pair closer than the support more than
         // `reach` cells apart
         edge_ = support / real(reach) * real(1 + 1e-4);
-        const real ext[3] = {hi.x - lo.x, hi.y - lo.y, hi.z - lo.z};
+        const real low[3] = {lo.x, lo.y, lo.z}, ext[3] = {hi.x - lo.x, hi.y - lo.y, hi.z - lo.z};
         double total = 1;
         for (int k = 0; k < 3; ++k)
         {
-            const double cells = std::ceil(double(ext[k]) / double(edge_));
-            lattice_[k] = cells < 1 ? 1 : int(cells);
-            total *= lattice_[k];
+            GridAxis& a = view_.axis[k];
+            a.origin = lo_[k] = low[k];
+            const double cells = std::floor(double(ext[k]) / double(edge_));
+            if (periodic & (1u << k))
+            {
+                if (!(ext[k] > support))
+                    throw FatalError("Bad neighbour grid", std::string("the period along ") + "xyz"[k] + " (" +
+                                     std::to_string(ext[k]) + " m) must exceed the kernel support 2h = " +
+                                     std::to_string(support) + " m");
+                // whole cells of edge >= edge_ over the period
+                a.period = ext[k];
+                a.n = cells < 1 ? 1 : int(cells);
+                a.inverseCellSize = real(a.n) / ext[k];
+            }
+            else
+            {
+                a.period = 0;
+                a.inverseCellSize = real(1) / edge_;
+                lattice_[k] = std::max(1, int(std::ceil(double(ext[k]) / double(edge_))));
+            }
+            total *= a.period > 0 ? a.n : lattice_[k];
         }
         if (total > 4.0e9)
             throw FatalError("Bad neighbour grid", "the domain holds " + std::to_string(total) +
                              " neighbour-grid cells; make the domain smaller or use fewer cellsPerSupport");
-        lo_[0] = lo.x; lo_[1] = lo.y; lo_[2] = lo.z;
         view_.reach = reach;
-        view_.inverseCellSize = real(1) / edge_;
     }
 
     static constexpr int maxReach = 3;
@@ -207,9 +309,9 @@ public:
     std::size_t deviceBytes() const { return cellStart_.bytes() + keys_.bytes() + order_.bytes(); }
 
 private:
-    // the window: the lattice cells that cover the particles' bounding box
-    // (clamped to the lattice; particles outside it are clamped into its
-    // edge cells)
+    // the window: on a bounded axis the lattice cells that cover the
+    // particles' bounding box (clamped to the lattice; particles outside it
+    // are clamped into its edge cells), on a periodic axis the whole period
     void fitWindow(const real* x, const real* y, const real* z, std::size_t n)
     {
         int first[3] = {0, 0, 0}, count[3] = {1, 1, 1};
@@ -219,6 +321,7 @@ private:
                                                                gridDetail::Bounds::empty(), gridDetail::MergeBounds{});
             for (int k = 0; k < 3; ++k)
             {
+                if (view_.axis[k].period > 0) continue;
                 const auto cellOf = [&](real v) {
                     const double c = std::floor(double(v - lo_[k]) / double(edge_));
                     return c < 0 ? 0 : (c >= lattice_[k] ? lattice_[k] - 1 : int(c));
@@ -227,11 +330,17 @@ private:
                 count[k] = cellOf(b.hi[k]) - first[k] + 1;
             }
         }
-        view_.originX = lo_[0] + real(first[0]) * edge_;
-        view_.originY = lo_[1] + real(first[1]) * edge_;
-        view_.originZ = lo_[2] + real(first[2]) * edge_;
-        view_.nx = count[0]; view_.ny = count[1]; view_.nz = count[2];
-        cellCount_ = std::size_t(count[0]) * std::size_t(count[1]) * std::size_t(count[2]);
+        cellCount_ = 1;
+        for (int k = 0; k < 3; ++k)
+        {
+            GridAxis& a = view_.axis[k];
+            if (!(a.period > 0))
+            {
+                a.origin = lo_[k] + real(first[k]) * edge_;
+                a.n = count[k];
+            }
+            cellCount_ *= std::size_t(a.n);
+        }
         cellStart_.growTo(cellCount_ + 1);
         view_.cellStart = cellStart_.data();
     }

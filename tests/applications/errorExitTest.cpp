@@ -65,6 +65,15 @@ TEST_F(ErrorExit, unknownCourantSoundSpeedListsTheValidOnes)
     expectNothingWritten();
 }
 
+TEST_F(ErrorExit, gravityAlongAPeriodicAxisIsRefused)
+{
+    c.replace("system/blockParticlesDict", "    max (2 2 1);", "    max (2 2 1);\n    periodic (z);");
+    const int line = lineStarting(c / "constant/physicalProperties", "gravity");
+    expectFatal(c.sphFsiFoam(), {"gravity has a component along the periodic axis z",
+                                 "constant/physicalProperties:" + std::to_string(line)});
+    expectNothingWritten();
+}
+
 TEST_F(ErrorExit, misspelledSphSchemesKeywordNamesFileAndLine)
 {
     writeText(c / "system/sphSchemes", readText(c / "system/sphSchemes") + "hOverdp 1.3;\n");

@@ -31,6 +31,31 @@ TEST(Gpu, NeighbourSearchMatchesBruteForce)
     }
 }
 
+TEST(Gpu, PeriodicNeighbourSearchMatchesBruteForce)
+{
+    // a period of 2.2 radii along y, and along all three axes
+    const double box = 0.2, radius = 0.09;
+    const ParticleFields f = test::randomParticles(1200, box, 13);
+    for (unsigned periodic : {2u, 7u})
+    {
+        const auto brute = test::bruteForce(f, radius, periodic, box);
+        const auto grid = test::gridSearch<CudaExec>(f, box, radius, 2, periodic);
+        std::size_t mismatches = 0;
+        for (std::size_t i = 0; i < brute.count.size(); ++i)
+            if (brute.count[i] != grid.count[i] || brute.idSum[i] != grid.idSum[i]) ++mismatches;
+        EXPECT_EQ(mismatches, 0u) << "periodic mask " << periodic;
+    }
+}
+
+TEST(Gpu, PeriodicFreeFallWrapsLikeTheCpu)
+{
+    const auto g = test::runFreeFall(makeCudaEngine, true);
+    const double tol = sizeof(real) == 4 ? 2e-4 : 1e-10;
+    EXPECT_GT(g.wrapped, 10u);
+    EXPECT_LT(g.maxPositionError, tol);
+    EXPECT_EQ(g.maxWallMotion, 0.0);
+}
+
 TEST(Gpu, FreeFallMatchesAnalyticAndCpu)
 {
     const auto g = test::runFreeFall(makeCudaEngine);

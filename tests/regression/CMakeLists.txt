@@ -25,6 +25,7 @@ sph_add_gtest(regressionTests
     rubberGateTest.cpp
     wallContactTest.cpp
     loneDropTest.cpp
+    periodicLayerTest.cpp
   LIBS sphCaseIO sphDictionary
   LABELS regression
   TIMEOUT 1500)

@@ -1,14 +1,16 @@
 // The rubber gate of Antoci et al. (2007) (tutorials/rubberGate, the paper's
 // section 5.3), coarse and narrow enough for CI: dp = 2.5 mm (the gate 2
-// particles thick), the width cut to 4 dp, the domain to x = 0.25 m, the first
-// 0.04 s, one thread, the tutorial's schemes (conservative momentum form,
-// solid sub-cycling). Checked on the written states:
+// particles thick), a slice 4 dp wide that is periodic across its width (no
+// side walls), the domain to x = 0.25 m, the first 0.04 s, one thread, the
+// tutorial's schemes (conservative momentum form, solid sub-cycling):
+// 11 476 particles. Checked on the written states:
 //   - the free end (the gate particle nearest the middle of its lower edge)
 //     moves downstream and a little up, by about what the experiment shows at
 //     0.04 s: 11.7 mm horizontally (linear between its frames at 0.0024 s and
-//     0.0436 s). Measured (FP32, 2026-12-15): 14.2 mm, up 1.7 mm. The band
-//     7-18 mm fails a gate that does not move, moves the wrong way or twice
-//     as far;
+//     0.0436 s). Measured (FP32, 2026-12-21): 15.1 mm, up 2.0 mm, 1 010
+//     steps; the same slice between side walls (52 882 particles, the CI
+//     variant until then) gave 14.2 mm, up 1.7 mm. The band 7-18 mm fails a
+//     gate that does not move, moves the wrong way or twice as far;
 //   - no water particle crosses the gate: none lies inside the gate or
 //     downstream of it above its free end (the count).
 #include "regressionCase.H"
@@ -103,7 +105,9 @@ TEST(RubberGate, CoarseGateOpensLikeTheExperimentAndHoldsTheWater)
     const std::string blocks = c + "/system/blockParticlesDict";
     replaceOnce(blocks, "dp      0.001;", "dp      0.0025;");
     replaceOnce(blocks, "W       0.05;", "W       0.01;");
-    replaceOnce(blocks, "max (0.5 ", "max (0.25 ");
+    // the slice periodic across its width: no side walls (domain { periodic (y); })
+    replaceOnce(blocks, "min (-0.01 -0.01 -0.01);", "min (-0.01 0 -0.01);");
+    replaceOnce(blocks, "max (0.5 #eval{ $W + 0.01 } 0.2);", "max (0.25 $W 0.2);\n    periodic (y);");
     setEntry(c + "/system/controlDict", "endTime", "0.04");
     setEntry(c + "/system/controlDict", "writeInterval", "0.01");
     const RunResult b = runOnCase(SPH_BLOCKPARTICLES_EXE, c);

@@ -62,6 +62,10 @@ void run(const ArgList& args)
 
     std::printf("dp = %g m, h = %g m (hOverDp %g), gravity (%g %g %g) m/s^2\n\n", g.dp, g.h, spec.hOverDp,
                 spec.gravity.x, spec.gravity.y, spec.gravity.z);
+    for (int k = 0; k < 3; ++k)
+        if (g.periodic & (1u << k))
+            std::printf("Periodic along %c: period %g m (%.0f dp)\n\n", "xyz"[k], g.domain.max[k] - g.domain.min[k],
+                        (g.domain.max[k] - g.domain.min[k]) / g.dp);
     std::cout << particleTables(g) << "\n";
 
     const DeviceMemoryEstimate mem = estimateDeviceMemory(g);

@@ -230,3 +230,24 @@ TEST_F(CaseDir, missingPhysicalProperties)
     const FatalError e = errorOfCase();
     EXPECT_NE(std::string(e.what()).find("physicalProperties"), std::string::npos) << e.what();
 }
+
+TEST_F(CaseDir, periodicAxesAreReadAndCheckedAtTheDomain)
+{
+    // the domain's y extent, 1 m = 10 dp, is the period; the tank's walls
+    // across it lie outside the domain and are not made, without a warning
+    writeBlocksWithLine(2, "domain { min (-1 0 -1); max (2 1 2); periodic (y); }");
+    const BlockParticlesSpec spec = readBlockParticlesDict(dir.string());
+    EXPECT_EQ(spec.periodic, 2u);
+    const GeneratedCase g = generateParticles(spec);
+    EXPECT_EQ(g.periodic, 2u);
+    for (const std::string& w : g.warnings) EXPECT_EQ(w.find("wall block"), std::string::npos) << w;
+
+    writeBlocksWithLine(2, "domain { min (-1 0 -1); max (2 1 2); periodic (y w); }");
+    expectErrorAt("blockParticlesDict", 2, "'periodic' lists axes among x y z");
+    writeBlocksWithLine(2, "domain { min (-1 0 -1); max (2 1 2); periodic (y y); }");
+    expectErrorAt("blockParticlesDict", 2, "axis 'y' is listed twice");
+    writeBlocksWithLine(2, "domain { min (-1 0 -1); max (2 1.05 2); periodic (y); }");
+    expectErrorAt("blockParticlesDict", 2, "the period along y (1.05 m, from 'min' to 'max') must be a whole number of dp");
+    writeBlocksWithLine(2, "domain { min (-1 0 -1); max (2 0.2 2); periodic (y); }");
+    expectErrorAt("blockParticlesDict", 2, "the period along y (0.2 m) must exceed the kernel support 2h = 0.26 m");
+}

@@ -1,6 +1,9 @@
 // Free fall of fluid particles above fixed walls, compared with the analytic
 // trajectory x(t) = x0 + v0 t + g t^2/2 (Algorithm 1 integrates a constant
 // acceleration exactly). Written once; run by the CPU and the GPU tests.
+// With periodicX the domain is periodic along x with the period [0, 0.9]:
+// the water drifting at 0.3 m/s from x <= 0.853 crosses x = 0.9 and comes
+// back at x = 0.
 #pragma once
 #include "../sphCore/coreParticleFields.H"
 #include "solver/particleEngine.H"
@@ -15,6 +18,7 @@ struct FreeFallResult
     double maxPositionError = 0;  // relative to the distance fallen
     double maxVelocityError = 0;  // relative to |g| t
     double maxWallMotion = 0;
+    std::size_t wrapped = 0;      // fluid particles whose analytic x left the period
 };
 
 inline ParticleFields freeFallParticles(std::size_t nFluid, std::size_t nWall)
@@ -44,13 +48,16 @@ inline ParticleFields freeFallParticles(std::size_t nFluid, std::size_t nWall)
 }
 
 inline FreeFallResult runFreeFall(
-    const std::function<std::unique_ptr<ParticleEngine>(const SolverSettings&, const ParticleFields&)>& make)
+    const std::function<std::unique_ptr<ParticleEngine>(const SolverSettings&, const ParticleFields&)>& make,
+    bool periodicX = false)
 {
+    constexpr double period = 0.9;
     SolverSettings s;
     s.dp = 0.02;
     s.gravity = Vec3T<double>(0, 0, -9.81);
-    s.domainMin = Vec3T<double>(-1, -1, -2);
-    s.domainMax = Vec3T<double>(2, 2, 2);
+    s.domainMin = Vec3T<double>(periodicX ? 0 : -1, -1, -2);
+    s.domainMax = Vec3T<double>(periodicX ? period : 2, 2, 2);
+    s.periodic = periodicX ? 1u : 0u;
     s.fluidModel = FluidModel::freeFall;
     const ParticleFields initial = freeFallParticles(300, 100);
     auto engine = make(s, initial);
@@ -77,7 +84,13 @@ inline FreeFallResult runFreeFall(
         {
             const double xa = double(p0[c * n + i]) + double(v0[c * n + i]) * t + 0.5 * g[c] * t * t;
             const double va = double(v0[c * n + i]) + g[c] * t;
-            const double ex = std::abs(double(p[c * n + k]) - xa), ev = std::abs(double(v[c * n + k]) - va);
+            double dx = double(p[c * n + k]) - xa;
+            if (periodicX && c == 0)
+            {
+                r.wrapped += fluid && xa >= period;
+                dx -= period * std::round(dx / period);  // the image of the analytic position in the period
+            }
+            const double ex = std::abs(dx), ev = std::abs(double(v[c * n + k]) - va);
             if (fluid)
             {
                 r.maxPositionError = std::max(r.maxPositionError, ex / fallen);

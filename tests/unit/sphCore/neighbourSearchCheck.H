@@ -59,36 +59,47 @@ inline ParticleFields randomParticles(std::size_t n, double box, unsigned seed)
     return f;
 }
 
-inline NeighbourResult bruteForce(const ParticleFields& f, double radius)
+// every pair within the radius, on a periodic axis (bit k of periodic, the
+// period 'box') through each of j's images x_j + s box, s = -1, 0, 1
+inline NeighbourResult bruteForce(const ParticleFields& f, double radius, unsigned periodic = 0, double box = 0)
 {
     const std::size_t n = f.count();
     const real* p = f.get<real>(fieldName::position);
     NeighbourResult r{std::vector<std::int64_t>(n, 0), std::vector<std::int64_t>(n, 0), std::vector<double>(n, 0)};
     const real r2max = real(radius * radius);
+    const auto shifts = [&](int k) { return (periodic & (1u << k)) ? 1 : 0; };
     for (std::size_t i = 0; i < n; ++i)
         for (std::size_t j = 0; j < n; ++j)
         {
             if (i == j) continue;
-            // same float arithmetic as the grid walk, so boundary pairs agree
-            const real dx = p[i] - p[j], dy = p[n + i] - p[n + j], dz = p[2 * n + i] - p[2 * n + j];
-            const real r2 = dx * dx + dy * dy + dz * dz;
-            if (r2 < r2max)
-            {
-                ++r.count[i];
-                r.idSum[i] += std::int64_t(j);
-                r.weightSum[i] += double(r2max - r2);
-            }
+            for (int sx = -shifts(0); sx <= shifts(0); ++sx)
+                for (int sy = -shifts(1); sy <= shifts(1); ++sy)
+                    for (int sz = -shifts(2); sz <= shifts(2); ++sz)
+                    {
+                        // same float arithmetic as the grid walk, so boundary pairs agree
+                        const real L = real(box);
+                        const real dx = p[i] - (p[j] + real(sx) * L), dy = p[n + i] - (p[n + j] + real(sy) * L),
+                                   dz = p[2 * n + i] - (p[2 * n + j] + real(sz) * L);
+                        const real r2 = dx * dx + dy * dy + dz * dz;
+                        if (r2 < r2max)
+                        {
+                            ++r.count[i];
+                            r.idSum[i] += std::int64_t(j);
+                            r.weightSum[i] += double(r2max - r2);
+                        }
+                    }
         }
     return r;
 }
 
 template <class Exec>
-NeighbourResult gridSearch(const ParticleFields& host, double box, double radius, int reach = 1)
+NeighbourResult gridSearch(const ParticleFields& host, double box, double radius, int reach = 1,
+                           PeriodicAxes periodic = 0)
 {
     DeviceFields<Exec> fields;
     fields.upload(host);
     const std::size_t n = host.count();
-    NeighbourGrid<Exec> grid(Vec3(0, 0, 0), Vec3(real(box), real(box), real(box)), real(radius), reach);
+    NeighbourGrid<Exec> grid(Vec3(0, 0, 0), Vec3(real(box), real(box), real(box)), real(radius), reach, periodic);
     const CellIndex* order = grid.build(fields.template get<real>(fieldName::position, 0),
                                         fields.template get<real>(fieldName::position, 1),
                                         fields.template get<real>(fieldName::position, 2), n);

@@ -1,6 +1,8 @@
 #include "neighbourSearchCheck.H"
 #include "sphCore/hostExec.H"
 #include <gtest/gtest.h>
+#include <numeric>
+#include <string>
 
 using namespace sph;
 
@@ -62,6 +64,55 @@ TEST(NeighbourSearch, CellsLargerThanRadiusAndClampedOutliers)
     p[0] = real(-0.03);       // x of particle 0 outside on the low side
     p[1500 + 1] = real(0.53); // y of particle 1 outside on the high side
     expectSame(test::bruteForce(f, radius), test::gridSearch<HostExec>(f, box, radius));
+}
+
+TEST(NeighbourSearch, PeriodicAxesSeeEveryImageWithinTheRadius)
+{
+    // a period of 2.2 radii: a pair may interact through two images of j at
+    // once; y alone, then x and z, then all three, with each cell size
+    const double box = 0.2, radius = 0.09;
+    const ParticleFields f = test::randomParticles(1200, box, 13);
+    const auto total = [](const test::NeighbourResult& r) {
+        return std::accumulate(r.count.begin(), r.count.end(), std::int64_t(0));
+    };
+    const std::int64_t bounded = total(test::bruteForce(f, radius));
+    for (unsigned periodic : {2u, 5u, 7u})
+        for (int reach : {1, 2, 3})
+        {
+            SCOPED_TRACE("periodic mask " + std::to_string(periodic) + ", cells per support " + std::to_string(reach));
+            const auto brute = test::bruteForce(f, radius, periodic, box);
+            expectSame(brute, test::gridSearch<HostExec>(f, box, radius, reach, periodic));
+            // without the images the counts are lower: the test sees them
+            EXPECT_GT(total(brute), bounded);
+        }
+}
+
+TEST(NeighbourSearch, AFullyPeriodicLatticeHasNoSurface)
+{
+    // 6^3 sites of spacing 1/6 in the unit box, periodic on all axes: every
+    // site has the same neighbours as in an infinite lattice (radius 0.3: the
+    // 6 + 12 + 8 sites at 1, sqrt 2, sqrt 3 spacings), none fewer at the faces
+    const int m = 6;
+    ParticleFields f(m * m * m);
+    real* p = f.add<real>(fieldName::position, 3);
+    std::int64_t* id = f.add<std::int64_t>(fieldName::id);
+    const std::size_t n = f.count();
+    for (int a = 0; a < m; ++a)
+        for (int b = 0; b < m; ++b)
+            for (int c = 0; c < m; ++c)
+            {
+                const std::size_t i = std::size_t((a * m + b) * m + c);
+                p[i] = real((a + 0.5) / m); p[n + i] = real((b + 0.5) / m); p[2 * n + i] = real((c + 0.5) / m);
+                id[i] = std::int64_t(i);
+            }
+    const auto grid = test::gridSearch<HostExec>(f, 1.0, 0.3, 2, 7u);
+    for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(grid.count[i], 26) << "site " << i;
+}
+
+TEST(NeighbourSearch, APeriodNotAboveTheSupportIsRefused)
+{
+    EXPECT_THROW(NeighbourGrid<HostExec>(Vec3(0, 0, 0), Vec3(1, 0.1, 1), real(0.1), 2, 2u), FatalError);
+    EXPECT_NO_THROW(NeighbourGrid<HostExec>(Vec3(0, 0, 0), Vec3(1, 0.11, 1), real(0.1), 2, 2u));
 }
 
 TEST(NeighbourSearch, ReorderKeepsEveryField)
