@@ -26,6 +26,7 @@
 #include "fracture/springFailure.H"
 #include "fracture/springNetworkView.H"
 #include "fracture/springStrain.H"
+#include "sphCore/minimumImage.H"
 
 namespace sph
 {
@@ -38,6 +39,7 @@ struct BreakSprings
     std::int32_t* brokenMask; // the same array as springs.brokenMask, updated in place
     real* damageOut;          // D_i
     SpringFailure failure;
+    MinimumImage image{};     // springs across a periodic face (sphCore/minimumImage.H)
 
     SPH_HD Vec3 at(const real* f, std::size_t i) const { return Vec3(f[i], f[n + i], f[2 * n + i]); }
 
@@ -48,7 +50,7 @@ struct BreakSprings
         springs.forEachSpring(i, [&](std::size_t j, int k, bool present) {
             const std::uint32_t bit = 1u << k;
             if (mask & bit) return;
-            const Vec3 Xij = Xi - at(reference, j);
+            const Vec3 Xij = image(Xi - at(reference, j));
             const bool broken = !present || failure(1, springStrain(Xij, ui - at(displacement, j), norm(Xij))) == 0;
             if (broken) mask |= bit;
         });

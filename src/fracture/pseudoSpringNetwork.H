@@ -22,9 +22,17 @@
 //
 // Building uses a cell grid of cell size = radius (particles sorted by cell
 // key, 27 cells searched per particle): O(N log N), never O(N^2).
+//
+// Periodic axes (the case's domain/periodic): a spring joins the nearest
+// periodic images (sphCore/minimumImage.H), so a body that spans the period
+// is joined across the seam as if it went on. Along such an axis the
+// coordinates are wrapped into one period, cut into whole cells of edge >=
+// radius that wrap around; the period must exceed twice the radius, so a
+// pair has one image within it.
 #pragma once
 #include "sphCore/fatalError.H"
 #include "sphCore/hostDevice.H"
+#include "sphCore/minimumImage.H"
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -48,13 +56,20 @@ struct PseudoSpringNetwork
 
 // x, y, z: reference coordinates of n particles (component arrays);
 // group: per particle, springs join only particles of the same group >= 0
-// (pass the body index, -1 for fluid and walls); nullptr joins all particles.
+// (pass the body index, -1 for fluid and walls); nullptr joins all particles;
+// image: the periods of the periodic axes (none by default).
 // Partners of each particle are sorted by index.
 inline PseudoSpringNetwork buildPseudoSpringNetwork(std::size_t n, const real* x, const real* y, const real* z,
-                                                    const std::int32_t* group, double radius)
+                                                    const std::int32_t* group, double radius,
+                                                    const MinimumImage& image = {})
 {
     if (!(radius > 0))
         throw FatalError("Bad pseudo-spring radius", "the spring radius must be > 0, got " + std::to_string(radius));
+    for (int k = 0; k < 3; ++k)
+        if (image.period[k] > 0 && !(double(image.period[k]) > 2 * radius))
+            throw FatalError("Period too short for the pseudo-springs",
+                             std::string("the period along ") + "xyz"[k] + ", " + std::to_string(image.period[k]) +
+                                 " m, must exceed twice the spring radius, " + std::to_string(2 * radius) + " m");
     if (n >= std::size_t(INT32_MAX))
         throw FatalError("Too many particles", "the pseudo-spring network indexes particles with int32");
     auto inGroup = [&](std::size_t i) { return group == nullptr || group[i] >= 0; };
@@ -69,12 +84,34 @@ inline PseudoSpringNetwork buildPseudoSpringNetwork(std::size_t n, const real* x
         any = true;
     }
     constexpr std::int64_t maxCells = std::int64_t(1) << 20;  // per axis; 3 x 21 bits per key
+    std::int64_t wrapCells[3] = {0, 0, 0};  // cells over the period of a periodic axis
+    for (int k = 0; k < 3; ++k)
+        if (image.period[k] > 0) wrapCells[k] = std::int64_t(std::floor(double(image.period[k]) / radius));
     auto cellCoord = [&](double v, int k) {
+        if (wrapCells[k] > 0)
+        {
+            const double P = double(image.period[k]), t = (v - lo[k]) / P - std::floor((v - lo[k]) / P);
+            return std::min(std::int64_t(t * double(wrapCells[k])), wrapCells[k] - 1);
+        }
         const double c = std::floor((v - lo[k]) / radius);
         if (!(c < double(maxCells - 1)))
             throw FatalError("Solid too large for the spring grid",
                              "the solid spans more than 2^20 spring radii along axis " + std::to_string(k));
         return std::int64_t(c);
+    };
+    // the distinct cells next to cell c along axis k (wrapped on a periodic axis)
+    auto nextCells = [&](std::int64_t c, int k, std::int64_t out[3]) {
+        int count = 0;
+        for (std::int64_t d = -1; d <= 1; ++d)
+        {
+            std::int64_t v = c + d;
+            if (wrapCells[k] > 0) v = (v + wrapCells[k]) % wrapCells[k];
+            else if (v < 0) continue;
+            bool seen = false;
+            for (int m = 0; m < count; ++m) seen = seen || out[m] == v;
+            if (!seen) out[count++] = v;
+        }
+        return count;
     };
     auto key = [](std::int64_t cx, std::int64_t cy, std::int64_t cz) { return (cx << 42) | (cy << 21) | cz; };
 
@@ -98,20 +135,21 @@ inline PseudoSpringNetwork buildPseudoSpringNetwork(std::size_t n, const real* x
         if (inGroup(i))
         {
             const std::int64_t c = cellOf[i];
-            const std::int64_t cx = c >> 42, cy = (c >> 21) & (maxCells * 2 - 1), cz = c & (maxCells * 2 - 1);
-            for (std::int64_t dx = -1; dx <= 1; ++dx)
-                for (std::int64_t dy = -1; dy <= 1; ++dy)
-                    for (std::int64_t dz = -1; dz <= 1; ++dz)
+            std::int64_t near[3][3];
+            const int count[3] = {nextCells(c >> 42, 0, near[0]), nextCells((c >> 21) & (maxCells * 2 - 1), 1, near[1]),
+                                  nextCells(c & (maxCells * 2 - 1), 2, near[2])};
+            for (int a = 0; a < count[0]; ++a)
+                for (int b = 0; b < count[1]; ++b)
+                    for (int d = 0; d < count[2]; ++d)
                     {
-                        if (cx + dx < 0 || cy + dy < 0 || cz + dz < 0) continue;
-                        const std::int64_t k = key(cx + dx, cy + dy, cz + dz);
+                        const std::int64_t k = key(near[0][a], near[1][b], near[2][d]);
                         auto it = std::lower_bound(cells.begin(), cells.end(), std::make_pair(k, std::int32_t(-1)));
                         for (; it != cells.end() && it->first == k; ++it)
                         {
                             const std::size_t j = std::size_t(it->second);
                             if (j == i || (group && group[j] != group[i])) continue;
-                            const real ex = x[i] - x[j], ey = y[i] - y[j], ez = z[i] - z[j];
-                            if (ex * ex + ey * ey + ez * ez <= r2max) mine.push_back(std::int32_t(j));
+                            const Vec3 e = image(Vec3(x[i] - x[j], y[i] - y[j], z[i] - z[j]));
+                            if (e.x * e.x + e.y * e.y + e.z * e.z <= r2max) mine.push_back(std::int32_t(j));
                         }
                     }
             std::sort(mine.begin(), mine.end());

@@ -330,7 +330,7 @@ CrackSampleReport runCrackSample(const CrackSampleOptions& options, std::ostream
             if (!fragments)
             {
                 report.springRadius = caseSpringRadius(state, caseDir);
-                fragments.emplace(state, report.fragmentSettings, report.springRadius);
+                fragments.emplace(state, report.fragmentSettings, report.springRadius, caseMinimumImage(caseDir));
                 log << "    pseudo-spring network rebuilt from this state: " << fragments->network().particleCount()
                     << " slots, " << fragments->network().springCount() / 2 << " springs of length <= "
                     << number(report.springRadius) << " m\n";
@@ -340,7 +340,9 @@ CrackSampleReport runCrackSample(const CrackSampleOptions& options, std::ostream
             logFragments(*row.fragments, log);
             if (const BodyFragments* b = row.fragments->detachedBody(); b && !report.detachment)
                 report.detachment = FragmentDetachment{t.first, t.second, *b};
-            if (!surfaces) surfaces.emplace(fragments->network(), report.surfaceSettings, caseParticleSpacing(state, caseDir));
+            if (!surfaces)
+                surfaces.emplace(fragments->network(), report.surfaceSettings, caseParticleSpacing(state, caseDir),
+                                 fragments->image());
             CrackSurface surface = surfaces->surface(state);
             const std::string name = "crackSurface_" + t.second + ".vtp";
             row.crackArea = surface.area();

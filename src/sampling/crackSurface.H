@@ -45,6 +45,7 @@
 #pragma once
 #include "dictionary/dictionary.H"
 #include "fracture/pseudoSpringNetwork.H"
+#include "sphCore/minimumImage.H"
 #include "stateFieldAccess.H"
 #include <array>
 #include <cstddef>
@@ -90,8 +91,10 @@ double caseParticleSpacing(const SampledState& state, const std::string& caseDir
 class CrackSurfaceTracker
 {
 public:
-    // net: the network of fragments.H (slots of `first`); dp [m]
-    CrackSurfaceTracker(const PseudoSpringNetwork& net, const CrackSurfaceSettings& settings, double dp);
+    // net: the network of fragments.H (slots of `first`); dp [m]; image: the
+    // periodic axes the network's springs cross
+    CrackSurfaceTracker(const PseudoSpringNetwork& net, const CrackSurfaceSettings& settings, double dp,
+                        const MinimumImage& image = {});
 
     // The facets of one state (fields referencePosition, springSlot,
     // brokenSpringMask, body; displacement if present), later than the states
@@ -100,6 +103,7 @@ public:
 
 private:
     const PseudoSpringNetwork& net_;
+    MinimumImageT<double> image_;
     double dp_, maxLength_;
     std::vector<double> firstBroken_;  // per CSR entry of the lower slot; nan: not seen broken
     bool any_ = false;

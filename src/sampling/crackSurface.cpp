@@ -124,8 +124,8 @@ double caseParticleSpacing(const SampledState& state, const std::string& caseDir
 }
 
 CrackSurfaceTracker::CrackSurfaceTracker(const PseudoSpringNetwork& net, const CrackSurfaceSettings& settings,
-                                         double dp)
-    : net_(net), dp_(dp), maxLength_(settings.facetSpringLength * dp),
+                                         double dp, const MinimumImage& image)
+    : net_(net), image_{{image.period[0], image.period[1], image.period[2]}}, dp_(dp), maxLength_(settings.facetSpringLength * dp),
       firstBroken_(net.springCount(), std::numeric_limits<double>::quiet_NaN())
 {
     if (!(dp > 0)) throw FatalError("Bad particle spacing", "the crack surface needs dp > 0, got " + xmlNumber(dp));
@@ -171,8 +171,10 @@ CrackSurface CrackSurfaceTracker::surface(const SampledState& state)
             const auto tBegin = net_.partner.begin() + net_.offsets[t];
             const auto back = std::lower_bound(tBegin, net_.partner.begin() + net_.offsets[t + 1], std::int32_t(s));
             if (!broken(s, k - begin) && !broken(t, std::int32_t(back - tBegin))) continue;
-            const V3 a = point(X, s), b = point(X, t);
-            const V3 d{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+            // b: the partner's nearest periodic image, where the spring ran
+            const V3 a = point(X, s), bt = point(X, t);
+            const Vec3T<double> e = image_(Vec3T<double>(bt[0] - a[0], bt[1] - a[1], bt[2] - a[2]));
+            const V3 d{e.x, e.y, e.z}, b = image_.any() ? V3{a[0] + e.x, a[1] + e.y, a[2] + e.z} : bt;
             if (norm(d) > maxLength_) continue;
             double& first = firstBroken_[std::size_t(k)];
             if (std::isnan(first)) first = state.time;

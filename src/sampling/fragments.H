@@ -80,17 +80,26 @@ bool hasFragmentFields(const ParticleFields& fields);
 // springRadius (sphSchemes, default 1.8) * dp of the case of `state`
 double caseSpringRadius(const SampledState& state, const std::string& caseDir);
 
+// the periods of the periodic axes of the case's domain (system/blockParticlesDict,
+// domain/periodic) as the solver's neighbour grid takes them; none without
+// that file or axes
+MinimumImage caseMinimumImage(const std::string& caseDir);
+
 class FragmentAnalysis
 {
 public:
-    // network of `first` with springs of length <= springRadius [m]
-    FragmentAnalysis(const SampledState& first, const FragmentSettings& settings, double springRadius);
+    // network of `first` with springs of length <= springRadius [m], across
+    // the periodic faces of image as the solver's
+    FragmentAnalysis(const SampledState& first, const FragmentSettings& settings, double springRadius,
+                     const MinimumImage& image = {});
 
     const PseudoSpringNetwork& network() const { return net_; }
+    const MinimumImage& image() const { return image_; }
     FragmentState analyse(const SampledState& state) const;
 
 private:
     PseudoSpringNetwork net_;
+    MinimumImage image_;
     std::string source_;                    // the state the network was built from
     std::vector<std::int32_t> bodyOfSlot_;  // -1: slot absent from the first state
     std::vector<BodyFragments> bodies_;     // the analysed bodies, no fragments yet

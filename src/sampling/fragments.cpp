@@ -1,6 +1,7 @@
 #include "fragments.H"
 #include "caseBodies.H"
 #include "fractureSummary.H"
+#include "particleGeneration/periodicAxes.H"
 #include <algorithm>
 #include <filesystem>
 #include <numeric>
@@ -136,8 +137,26 @@ double caseSpringRadius(const SampledState& state, const std::string& caseDir)
     return factor * blocks.getPositive("dp", &dimLength);
 }
 
-FragmentAnalysis::FragmentAnalysis(const SampledState& first, const FragmentSettings& settings, double springRadius)
-    : source_(first.path), minParticles_(std::size_t(settings.minParticles))
+MinimumImage caseMinimumImage(const std::string& caseDir)
+{
+    const std::string path = (fs::path(caseDir) / "system" / "blockParticlesDict").string();
+    std::error_code ec;
+    MinimumImage image;
+    if (!fs::is_regular_file(path, ec)) return image;
+    const Dictionary blocks = Dictionary::readFile(path);
+    if (!blocks.isDict("domain")) return image;
+    const Dictionary& domain = blocks.subDict("domain");
+    const PeriodicAxes axes = readPeriodicAxes(domain);
+    if (!axes) return image;
+    const std::array<double, 3> lo = domain.getVector("min", &dimLength), hi = domain.getVector("max", &dimLength);
+    for (int k = 0; k < 3; ++k)
+        if (axes & (1u << k)) image.period[k] = real(hi[k]) - real(lo[k]);
+    return image;
+}
+
+FragmentAnalysis::FragmentAnalysis(const SampledState& first, const FragmentSettings& settings, double springRadius,
+                                   const MinimumImage& image)
+    : image_(image), source_(first.path), minParticles_(std::size_t(settings.minParticles))
 {
     const std::vector<CaseBody> bodies = caseBodies(first);
     int only = -1;
@@ -175,7 +194,7 @@ FragmentAnalysis::FragmentAnalysis(const SampledState& first, const FragmentSett
         zs[s] = real(valueAsDouble(X, 2, i));
         bodyOfSlot_[s] = std::int32_t(valueAsDouble(body, 0, i));
     }
-    net_ = buildPseudoSpringNetwork(slots, xs.data(), ys.data(), zs.data(), bodyOfSlot_.data(), springRadius);
+    net_ = buildPseudoSpringNetwork(slots, xs.data(), ys.data(), zs.data(), bodyOfSlot_.data(), springRadius, image_);
 }
 
 FragmentState FragmentAnalysis::analyse(const SampledState& state) const

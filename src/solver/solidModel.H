@@ -85,7 +85,10 @@ template <class Exec>
 class SolidModel
 {
 public:
-    SolidModel(const SolverSettings& settings, DeviceFields<Exec>& fields) : settings_(settings)
+    // image: the periods of the periodic axes (the neighbour grid's), across
+    // which springs join a body that spans the period
+    SolidModel(const SolverSettings& settings, DeviceFields<Exec>& fields, const MinimumImage& image = {})
+        : settings_(settings), image_(image)
     {
         if (settings.materials.size() > std::size_t(solidPasses::SolidMaterialTable::capacity))
             throw FatalError("Too many materials", "at most " +
@@ -220,7 +223,7 @@ public:
         };
         Exec::forEach(count_, overList(BreakSprings{f.count(), f.template get<real>(fieldName::referencePosition),
                                                     f.template get<real>(fieldName::displacement), network, mask,
-                                                    damage, SpringFailure{0}}));
+                                                    damage, SpringFailure{0}, image_}));
         detachFragments<Exec>(count_, overList, DetachFragments{network, mask, damage},
                               DamageOfMasks{network, damage});
     }
@@ -289,7 +292,7 @@ private:
             group[s] = body[i];
         }
         const PseudoSpringNetwork net = buildPseudoSpringNetwork(slots, xs.data(), ys.data(), zs.data(), group.data(),
-                                                                 settings_.solid.springRadius * settings_.dp);
+                                                                 settings_.solid.springRadius * settings_.dp, image_);
         offsets_.upload(net.offsets);
         partner_.upload(net.partner);
         indexOfSlot_.resize(slots);
@@ -324,7 +327,7 @@ private:
         return {f.template get<real>(pos, 0), f.template get<real>(pos, 1), f.template get<real>(pos, 2),
                 f.template get<real>(vel, 0), f.template get<real>(vel, 1), f.template get<real>(vel, 2),
                 f.template get<real>(fieldName::mass), f.template get<real>(fieldName::density),
-                f.template get<std::int32_t>(fieldName::material), stress(f)};
+                f.template get<std::int32_t>(fieldName::material), stress(f), image_};
     }
     solidPasses::SymTensorField stress(DeviceFields<Exec>& f)
     {
@@ -344,6 +347,7 @@ private:
     }
 
     SolverSettings settings_;
+    MinimumImage image_;
     solidPasses::SolidMaterialTable table_{};
     bool fracture_ = false;
     DeviceArray<std::int32_t, Exec> offsets_, partner_, indexOfSlot_;

@@ -34,6 +34,7 @@
 #include "solid/solidMomentum.H"
 #include "solid/solidPredictorCorrector.H"
 #include "solid/velocityGradient.H"
+#include "sphCore/minimumImage.H"
 #include "sphCore/particleFields.H"
 #include "sphCore/wendlandKernel.H"
 
@@ -106,14 +107,18 @@ struct SlotTensorField
     }
 };
 
-// The solid state every pass reads (particle-indexed).
+// The solid state every pass reads (particle-indexed). Pair separations go
+// through image (the nearest periodic image: springs may cross a periodic face).
 struct SolidStateView
 {
     const real *x, *y, *z, *vx, *vy, *vz, *mass, *rho;
     const std::int32_t* material;
     SymTensorField S;  // deviatoric stress
+    MinimumImage image{};
     SPH_HD Vec3 position(std::size_t i) const { return Vec3(x[i], y[i], z[i]); }
     SPH_HD Vec3 velocity(std::size_t i) const { return Vec3(vx[i], vy[i], vz[i]); }
+    // x_i - x_j for the position xi of particle i
+    SPH_HD Vec3 separation(const Vec3& xi, std::size_t j) const { return image(xi - position(j)); }
 };
 
 // Prescribed surface load of the traction zones (t_i: the "tractionStress"
@@ -145,12 +150,18 @@ struct HourglassView
     SlotTensorField F;         // deformation gradients, per slot
     std::size_t n;
     SPH_HD Vec3 reference(std::size_t i) const { return Vec3(X[i], X[n + i], X[2 * n + i]); }
+    // X_j - X_i (its nearest periodic image)
+    SPH_HD Vec3 referenceSeparation(const SolidStateView& s, std::size_t i, std::size_t j) const
+    {
+        return s.image(reference(j) - reference(i));
+    }
     // x_j - x_i; from X_ji + u_ji where the displacement is kept, which keeps
     // the precision of small separations of a body far from the origin in FP32
     SPH_HD Vec3 separation(const SolidStateView& s, std::size_t i, std::size_t j) const
     {
-        if (!u) return s.position(j) - s.position(i);
-        return reference(j) - reference(i) + (Vec3(u[j], u[n + j], u[2 * n + j]) - Vec3(u[i], u[n + i], u[2 * n + i]));
+        if (!u) return s.image(s.position(j) - s.position(i));
+        return referenceSeparation(s, i, j) +
+               (Vec3(u[j], u[n + j], u[2 * n + j]) - Vec3(u[i], u[n + i], u[2 * n + i]));
     }
 };
 
@@ -167,11 +178,10 @@ struct SolidDeformationGradient
     SPH_HD void operator()(std::size_t k) const
     {
         const std::size_t i = list[k];
-        const Vec3 Xi = hourglass.reference(i);
         DeformationGradientSums sums;
         int intact = 0;
         springs.forEachIntactSpring(i, [&](std::size_t j, int) {
-            const Vec3 Xij = Xi - hourglass.reference(j);
+            const Vec3 Xij = hourglass.referenceSeparation(s, j, i);
             const real w = s.mass[j] / materials.of(s.material[j]).rho0;
             sums.add(w, -Xij, hourglass.separation(s, i, j), kernel.gradient(Xij));
             ++intact;
@@ -201,7 +211,7 @@ SPH_HD SPH_INLINE bool springCorrection(const SolidStateView& s, const Springs& 
     Mat3 A;
     int intact = 0;
     springs.forEachIntactSpring(i, [&](std::size_t j, int) {
-        const Vec3 xij = xi - s.position(j);
+        const Vec3 xij = s.separation(xi, j);
         A += correctionMatrixTerm(real(1), s.mass[j], s.rho[j], xij, kernel.gradient(xij));
         ++intact;
     });
@@ -281,7 +291,7 @@ struct SolidRates
         real densityRate = 0;
         Vec3 acc;
         springs.forEachIntactSpring(i, [&](std::size_t j, int) {
-            const Vec3 xij = xi - s.position(j);
+            const Vec3 xij = s.separation(xi, j);
             const real r = norm(xij);
             const Vec3 fWhat = correctedGradient(B, xij * kernel.gradientFactor(r));
             const Vec3 vj = s.velocity(j);
@@ -302,12 +312,12 @@ struct SolidRates
         if (hourglass.control.alpha > real(0))
         {
             const Mat3 Fi = hourglass.F.load(i);
-            const Vec3 Xi = hourglass.reference(i);
             if (validDeformationGradient(Fi))
                 springs.forEachIntactSpring(i, [&](std::size_t j, int) {
                     const Mat3 Fj = hourglass.F.load(j);
                     if (!validDeformationGradient(Fj)) return;
-                    acc += hourglass.control.force(Fi, Fj, hourglass.reference(j) - Xi, hourglass.separation(s, i, j),
+                    acc += hourglass.control.force(Fi, Fj, hourglass.referenceSeparation(s, i, j),
+                                                  hourglass.separation(s, i, j),
                                                   mat.E, dp) * (real(1) / s.mass[i]);
                 });
         }

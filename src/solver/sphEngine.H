@@ -102,8 +102,8 @@ SPH_HD SPH_INLINE bool finite(real v) { return v - v == real(0); }
 
 // The domain box of the case (closed), where particles may be. A periodic
 // axis has no faces to leave through: the water is wrapped into the period
-// (WrapIntoPeriod); walls and solids are not (a solid's springs and passes
-// take positions as they are, and its springs do not cross a periodic face),
+// (WrapIntoPeriod); walls and solids are not (a solid's springs join the
+// nearest periodic images, sphCore/minimumImage.H, whatever the positions),
 // and the neighbour grid clamps one that drifted across a face into the edge
 // cell, where it still finds its neighbours while it is less than a cell out.
 struct DomainBox
@@ -234,7 +234,7 @@ public:
                 real(settings.supportRadius()), settings.cellsPerSupport, settings.periodic)
     {
         fields_.upload(initial);
-        if (hasParticles(initial, ParticleKind::solid)) solid_.emplace(settings, fields_);
+        if (hasParticles(initial, ParticleKind::solid)) solid_.emplace(settings, fields_, grid_.minimumImage());
         coupled_ = solid_ && weaklyCompressible() && hasParticles(initial, ParticleKind::fluid);
         wallContact_ = solid_ && settings.solid.wallContact && hasParticles(initial, ParticleKind::wall);
         if (coupled_)

@@ -32,6 +32,7 @@
 #include "deviceArray.H"
 #include "fatalError.H"
 #include "hostDevice.H"
+#include "minimumImage.H"
 #include "vec3.H"
 #include <algorithm>
 #include <cmath>
@@ -141,14 +142,18 @@ struct NeighbourRow
     Visitor& visit;
     SPH_HD void operator()(CellIndex firstCell, CellIndex lastCell, const Vec3& shift)
     {
-        // the cells of a run are contiguous in sorted order
-        const CellIndex end = cellStart[lastCell + 1];
+        // the cells of a run are contiguous in sorted order. The loop works on
+        // local copies, which the visitor's stores cannot alias: they stay in
+        // registers instead of being reloaded for every candidate.
+        const real *__restrict__ x = px, *__restrict__ y = py, *__restrict__ z = pz;
+        const real x0 = xi, y0 = yi, z0 = zi, sx = shift.x, sy = shift.y, sz = shift.z, r2cut = r2max;
+        const CellIndex self = CellIndex(i), end = cellStart[lastCell + 1];
         for (CellIndex j = cellStart[firstCell]; j < end; ++j)
         {
-            if (j == i) continue;  // its own periodic images lie beyond the support (period > support)
-            const real dx = xi - (px[j] + shift.x), dy = yi - (py[j] + shift.y), dz = zi - (pz[j] + shift.z);
+            const real dx = x0 - (x[j] + sx), dy = y0 - (y[j] + sy), dz = z0 - (z[j] + sz);
             const real r2 = dx * dx + dy * dy + dz * dz;
-            if (r2 < r2max) visit(std::size_t(j), dx, dy, dz, r2);
+            // j == i: its own periodic images lie beyond the support (period > support)
+            if (r2 < r2cut && j != self) visit(std::size_t(j), dx, dy, dz, r2);
         }
     }
 };
@@ -305,6 +310,11 @@ public:
 
     const GridView& view() const { return view_; }
     real cellSize() const { return edge_; }
+    // the periods of the periodic axes, for pair separations taken from positions
+    MinimumImage minimumImage() const
+    {
+        return {{view_.axis[0].period, view_.axis[1].period, view_.axis[2].period}};
+    }
     std::size_t cellCount() const { return cellCount_; }  // of the current window
     std::size_t deviceBytes() const { return cellStart_.bytes() + keys_.bytes() + order_.bytes(); }
 

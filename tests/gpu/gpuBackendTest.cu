@@ -4,6 +4,7 @@
 #include "sphCore/hostExec.H"
 #include "../unit/sphCore/neighbourSearchCheck.H"
 #include "../unit/solver/freeFallCheck.H"
+#include "../unit/solver/shearedSlab.H"
 #include <gtest/gtest.h>
 #include <cstdio>
 
@@ -54,6 +55,22 @@ TEST(Gpu, PeriodicFreeFallWrapsLikeTheCpu)
     EXPECT_GT(g.wrapped, 10u);
     EXPECT_LT(g.maxPositionError, tol);
     EXPECT_EQ(g.maxWallMotion, 0.0);
+}
+
+// the sheared slab across periodic faces (tests/unit/solver/periodicSolidTest.cpp):
+// in equilibrium on the GPU too, with the CPU's stresses
+TEST(Gpu, PeriodicSolidSlabHoldsItsShearLikeTheCpu)
+{
+    const test::ShearedSlab slab;
+    const ParticleFields g = slab.run(makeCudaEngine, true), c = slab.run(makeHostEngine, true);
+    double d = 0;
+    for (std::size_t i = 0; i < g.count(); ++i)
+        d = std::max(d, test::frobenius(test::tensorAt(g, fieldName::deviatoricStress, i) -
+                                        test::tensorAt(c, fieldName::deviatoricStress, i)));
+    std::printf("periodic slab: gpu max|S - S0| %.3g tau, max|S_gpu - S_cpu| %.3g tau\n",
+                slab.largestStressChange(g) / slab.tau(), d / slab.tau());
+    EXPECT_LT(slab.largestStressChange(g), 0.01 * slab.tau());
+    EXPECT_LT(d, 1e-3 * slab.tau());
 }
 
 TEST(Gpu, FreeFallMatchesAnalyticAndCpu)

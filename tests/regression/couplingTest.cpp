@@ -5,6 +5,7 @@
 //   elasticLayer    a water column at rest on an elastic layer: the water
 //                   stays at rest and the layer's top sinks by its static
 //                   compression.
+// Both are periodic along x and y: laterally infinite, without side walls.
 #include "regressionCase.H"
 #include "caseIO/stateFile.H"
 #include "caseIO/timeDirectories.H"
@@ -37,11 +38,13 @@ std::vector<std::pair<double, ParticleFields>> writtenStates(const std::string& 
 
 // tests/regression/cases/submergedBlock: a block 0.04 x 0.04 x 0.03 m (8 x 8 x 6
 // particles, twice as dense as water) clamped whole, its top 0.04 m under the
-// surface of water at rest, water on all its sides; no water particle may get
-// into it. The sum of the fluidForce
-// field over the block is the water's force, eq. (24). Measured (FP32, dp =
-// 5 mm, h = 1.5 dp), states every 0.01 s to 0.1 s: F_z = 0.4660-0.4750 N
-// against rho g V = 0.4709 N (mean +0.1 %), |F_x|, |F_y| < 1e-4 N. The bounds:
+// surface of water at rest, water on all its sides (a cell of 14 x 14 dp
+// periodic along x and y); no water particle may get into it. The sum of the
+// fluidForce field over the block is the water's force, eq. (24). Measured
+// (FP32, dp = 5 mm, h = 1.5 dp, 2026-12-21), states every 0.01 s to 0.06 s:
+// F_z = 0.4646-0.4774 N against rho g V = 0.4709 N (mean -0.3 %), |F_x|,
+// |F_y| < 2e-5 N (in the walled tank of 20 x 16 dp to 0.1 s: 0.4660-0.4750 N,
+// mean +0.1 %; 3.7 times the run time). The bounds:
 // the mean within 2 % (the target), each state within 3 % (the
 // column's acoustic ringing), the horizontal force below 1 % of rho g V. With
 // the structure's own mass in eqs. (23)-(24) instead of rho_a V_a the force
@@ -128,9 +131,8 @@ LayerResult elasticLayer(const std::string& momentumForm)
                                                   double(v[2 * n + i]) * v[2 * n + i]));
                 EXPECT_GT(x[2 * n + i], T - dp / 2) << "a water particle went into the layer at t = " << t;
             }
+            // every top particle: the layer is periodic along x and y
             if (kind[i] != std::int8_t(ParticleKind::solid) || std::abs(X[2 * n + i] - zTop) > 1e-3 * dp) continue;
-            // the middle of the layer, more than 2h from the side walls
-            if (X[i] < 0.03 || X[i] > 0.07 || X[n + i] < 0.02 || X[n + i] > 0.04) continue;
             sum += x[2 * n + i] - X[2 * n + i];
             ++count;
         }
@@ -149,13 +151,18 @@ LayerResult elasticLayer(const std::string& momentumForm)
 }
 
 // tests/regression/cases/elasticLayer: water 0.1 m deep on a layer 0.02 m
-// thick (4 particles, E = 2e5 Pa, nu = 0), states every 0.01 s from 0.03 to
-// 0.1 s. The water must stay at rest (below 2 % of sqrt(g H) = 1 m/s) and
-// above the layer (no water particle below the centres of its top particles), and the
-// layer's top sink by the static compression. Measured (FP32, dp = 5 mm):
-//   momentum conservative: 1.14 x the static value (the odd-even ripple of
-//     the layers' strains and the soft junction with the clamped part);
-//   momentum paper (eq. 22 with B_i on both stress terms, the default): 0.69 x.
+// thick (4 particles, E = 2e5 Pa, nu = 0), a cell of 8 x 4 dp periodic along
+// x and y (the layer's springs join across the periodic faces), states every
+// 0.01 s from 0.03 to 0.1 s. The water must stay at rest (below 2 % of
+// sqrt(g H) = 1 m/s) and above the layer (no water particle below the
+// centres of its top particles), and the layer's top (all 32 particles)
+// sink by the static compression. Measured (FP32, dp = 5 mm, 2026-12-21;
+// in the walled tank of 20 x 12 dp before, the middle 8 x 4 particles):
+//   momentum conservative: 1.13 x the static value, water speed 0.005 m/s
+//     (walled: 1.14 x; the odd-even ripple of the layers' strains and the
+//     soft junction with the clamped part);
+//   momentum paper (eq. 22 with B_i on both stress terms, the default): 0.72 x,
+//     water speed 0.016 m/s (walled: 0.69 x, 0.013 m/s).
 //     The paper's form is not momentum conserving where B_i != B_j: at the
 //     loaded surface part of the water's load is lost (solid/solidMomentum.H).
 // The bounds: 0.85-1.3 for the conservative form, 0.55-0.85 for the paper's

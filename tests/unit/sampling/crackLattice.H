@@ -27,7 +27,9 @@ struct CrackLattice
     std::array<int, 3> cell(std::size_t s) const;
 };
 
-CrackLattice crackLattice(int nx, int ny, int nz);
+// periodicX: the springs of a block that spans the period nx dp along x, as
+// the solver joins it across the periodic face
+CrackLattice crackLattice(int nx, int ny, int nz, bool periodicX = false);
 
 // spring (s, t) broken? (called with s < t); which end marks it is chosen here
 using BrokenRule = std::function<bool(const CrackLattice&, std::size_t s, std::size_t t)>;

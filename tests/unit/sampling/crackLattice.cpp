@@ -9,14 +9,14 @@ std::array<int, 3> CrackLattice::cell(std::size_t s) const
     return {i, j, k};
 }
 
-CrackLattice crackLattice(int nx, int ny, int nz)
+CrackLattice crackLattice(int nx, int ny, int nz, bool periodicX)
 {
     CrackLattice l;
     l.nx = nx;
     l.ny = ny;
     l.nz = nz;
     l.solid = lattice({0, 0, 0}, nx, ny, nz, crackDp, ParticleKind::solid, 1, 0);
-    l.partners = partnersWithin(l.solid, 1.8 * crackDp);
+    l.partners = partnersWithin(l.solid, 1.8 * crackDp, periodicX ? nx * crackDp : 0);
     return l;
 }
 

@@ -202,3 +202,30 @@ TEST(CrackSurface, dictionaryErrors)
     e = errorOf([&] { run(dir); });
     EXPECT_NE(e.find("did you mean 'surface'"), std::string::npos) << e;
 }
+
+// A block that spans the period along x (system/blockParticlesDict domain
+// periodic (x), 6 dp), cut only at the periodic face: its broken springs
+// join column 0 to column 5's image. crackSample must rebuild the network
+// through the images (the masks' bits count the springs across the face)
+// and draw the cut at the face, x = -dp/2, with the cross-section as area.
+TEST(CrackSurface, aCutAtAPeriodicFaceIsDrawnThere)
+{
+    ScratchDirectory dir("crackSurfacePeriodic");
+    const CrackLattice l = crackLattice(6, 4, 3, true);
+    auto acrossTheFace = [](const CrackLattice& l, std::size_t s, std::size_t t) {
+        return std::abs(l.cell(s)[0] - l.cell(t)[0]) > 1;
+    };
+    writeTime(dir, 0.1, crackState(l, acrossTheFace), syntheticMetadata(0.1));
+    writeFile(dir, "system/crackSampleDict", "damageThreshold 0;\n");
+    writeFile(dir, "system/blockParticlesDict",
+              "dp 0.01;\ndomain { min (-0.005 -0.005 -0.005); max (0.055 0.035 0.025); periodic (x); }\n");
+    std::string log;
+    const CrackSampleReport r = run(dir, &log);
+    ASSERT_EQ(r.rows.size(), 1u) << log;
+    ASSERT_TRUE(r.rows[0].crackArea.has_value());
+    EXPECT_NEAR(*r.rows[0].crackArea, (4 * crackDp) * (3 * crackDp), 1e-15) << log;
+    const std::vector<double> points = appendedPoints(readFile(r.rows[0].surfaceFile));
+    ASSERT_EQ(points.size(), 48u * 3);
+    // (the period is taken in the working precision, as the solver's)
+    for (std::size_t p = 0; p < 48; ++p) EXPECT_NEAR(points[3 * p], -0.5 * crackDp, 1e-7) << "point " << p;
+}

@@ -42,8 +42,10 @@ std::vector<Particle> lattice(std::array<double, 3> origin, int nx, int ny, int 
                               int body, std::int64_t firstId);
 
 // by brute force: for each particle s, the particles t != s within radius
-// of it (with a relative tolerance of 1e-6), in index order
-std::vector<std::vector<std::size_t>> partnersWithin(const std::vector<Particle>& particles, double radius);
+// of it (with a relative tolerance of 1e-6), in index order; through the
+// nearest image along x when periodX > 0
+std::vector<std::vector<std::size_t>> partnersWithin(const std::vector<Particle>& particles, double radius,
+                                                     double periodX = 0);
 
 // runCrackSample on the case dir, its log in *log when given
 CrackSampleReport crackSampleOf(const ScratchDirectory& dir, std::string* log = nullptr);

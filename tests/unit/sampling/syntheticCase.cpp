@@ -98,14 +98,20 @@ std::string readFile(const std::string& path)
     ss << in.rdbuf();
     return ss.str();
 }
-std::vector<std::vector<std::size_t>> partnersWithin(const std::vector<Particle>& particles, double radius)
+std::vector<std::vector<std::size_t>> partnersWithin(const std::vector<Particle>& particles, double radius,
+                                                     double periodX)
 {
     std::vector<std::vector<std::size_t>> partners(particles.size());
     for (std::size_t s = 0; s < particles.size(); ++s)
         for (std::size_t t = 0; t < particles.size(); ++t)
         {
             double d2 = 0;
-            for (int k = 0; k < 3; ++k) d2 += std::pow(particles[s].x[k] - particles[t].x[k], 2);
+            for (int k = 0; k < 3; ++k)
+            {
+                double d = particles[s].x[k] - particles[t].x[k];
+                if (k == 0 && periodX > 0) d -= periodX * std::round(d / periodX);
+                d2 += d * d;
+            }
             if (t != s && std::sqrt(d2) <= radius * (1 + 1e-6)) partners[s].push_back(t);
         }
     return partners;

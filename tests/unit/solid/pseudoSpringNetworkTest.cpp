@@ -4,6 +4,7 @@
 #include "solidTestLattice.H"
 #include <gtest/gtest.h>
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -106,4 +107,77 @@ TEST(PseudoSpringNetwork, RejectsNonPositiveRadius)
 {
     const test::Lattice L = test::makeLattice(2, 2, 2, dp);
     EXPECT_THROW(build(L, nullptr, 0.0), FatalError);
+}
+
+// A body that spans a period of 4 dp along y (cells of 2 dp there: the
+// wrapped neighbour cells coincide) is joined across the seam: every particle
+// gets the springs of an unbounded lattice along y, and each spring's nearest
+// image is one of the three shells.
+TEST(PseudoSpringNetwork, APeriodicAxisJoinsTheBodyAcrossTheSeam)
+{
+    const test::Lattice L = test::makeLattice(5, 4, 5, dp, 0, Vec3T<double>(0.1, 0.1 + 0.5 * dp, 0.1));
+    MinimumImage image;
+    image.period[1] = real(4 * dp);
+    const PseudoSpringNetwork n = buildPseudoSpringNetwork(L.size(), L.x.data(), L.y.data(), L.z.data(), nullptr,
+                                                           defaultSpringRadiusFactor * dp, image);
+    auto id = [](int i, int j, int k) { return std::size_t((i * 4 + j) * 5 + k); };
+    for (int j = 0; j < 4; ++j)
+    {
+        EXPECT_EQ(springsOf(n, id(2, j, 2)), 26) << "j = " << j;  // interior in x and z
+        EXPECT_EQ(springsOf(n, id(2, j, 0)), 17) << "j = " << j;  // on the face z = 0
+        EXPECT_EQ(springsOf(n, id(0, j, 0)), 11) << "j = " << j;  // on the edge x = z = 0
+    }
+    // ordered pairs: 13 offsets' worth along x and z (5 + 4 + 4), 3 x 4 along y, less d = 0
+    EXPECT_EQ(n.springCount(), std::size_t(13 * 12 * 13 - 100));
+    EXPECT_EQ(buildPseudoSpringNetwork(L.size(), L.x.data(), L.y.data(), L.z.data(), nullptr,
+                                       defaultSpringRadiusFactor * dp).springCount(),
+              std::size_t(13 * 10 * 13 - 100));  // without the period: 4 + 3 + 3 along y
+    for (std::size_t i = 0; i < L.size(); ++i)
+        for (std::int32_t k = n.offsets[i]; k < n.offsets[i + 1]; ++k)
+        {
+            const std::size_t j = std::size_t(n.partner[k]);
+            const Vec3 e = image(Vec3(L.x[i] - L.x[j], L.y[i] - L.y[j], L.z[i] - L.z[j]));
+            const double r = norm(e) / dp;
+            EXPECT_TRUE(std::fabs(r - 1) < 1e-3 || std::fabs(r - std::sqrt(2.0)) < 1e-3 ||
+                        std::fabs(r - std::sqrt(3.0)) < 1e-3) << r;
+        }
+}
+
+// Random points periodic along x and z (periods 12 and 7 dp, whole and
+// fractional numbers of cells): the pairs whose nearest image lies within the
+// radius, as a brute-force search finds them.
+TEST(PseudoSpringNetwork, PeriodicPairsAreThoseOfABruteForceSearchOverImages)
+{
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(0, 1);
+    MinimumImage image;
+    image.period[0] = real(12 * dp);
+    image.period[2] = real(7 * dp);
+    test::Lattice L;
+    for (int i = 0; i < 600; ++i)
+    {
+        L.x.push_back(real(12 * dp * u(rng) - 0.05));  // anywhere: the period is what counts
+        L.y.push_back(real(10 * dp * u(rng)));
+        L.z.push_back(real(7 * dp * u(rng) + 0.02));
+    }
+    const double radius = 1.8 * dp;
+    std::set<std::pair<int, int>> brute;
+    for (std::size_t i = 0; i < L.size(); ++i)
+        for (std::size_t j = 0; j < L.size(); ++j)
+        {
+            const Vec3 e = image(Vec3(L.x[i] - L.x[j], L.y[i] - L.y[j], L.z[i] - L.z[j]));
+            if (i != j && dot(e, e) <= real(radius * radius)) brute.emplace(int(i), int(j));
+        }
+    ASSERT_GT(brute.size(), 1000u);
+    EXPECT_EQ(pairsOf(buildPseudoSpringNetwork(L.size(), L.x.data(), L.y.data(), L.z.data(), nullptr, radius, image)),
+              brute);
+}
+
+TEST(PseudoSpringNetwork, APeriodNotAboveTwiceTheRadiusIsRefused)
+{
+    const test::Lattice L = test::makeLattice(3, 3, 3, dp);
+    MinimumImage image;
+    image.period[1] = real(3.5 * dp);
+    EXPECT_THROW(buildPseudoSpringNetwork(L.size(), L.x.data(), L.y.data(), L.z.data(), nullptr, 1.8 * dp, image),
+                 FatalError);
 }

@@ -3,3 +3,4 @@ sph_add_gtest(solidEngineTests SOURCES solidEngineTest.cpp LIBS sphSolver LABELS
 sph_add_gtest(couplingEngineTests SOURCES couplingEngineTest.cpp LIBS sphSolver LABELS unit)
 sph_add_gtest(solidSubCyclingTests SOURCES solidSubCyclingTest.cpp LIBS sphSolver LABELS unit)
 sph_add_gtest(solverSettingsTests SOURCES solverSettingsTest.cpp LIBS sphSolver LABELS unit)
+sph_add_gtest(periodicSolidTests SOURCES periodicSolidTest.cpp LIBS sphSolver LABELS unit)
