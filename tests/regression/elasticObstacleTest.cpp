@@ -6,9 +6,11 @@
 // 0.3 s, one thread, the tutorial's schemes otherwise. probeHistory's peak
 // of the top upstream corner's horizontal displacement, against the
 // references' 0.041-0.049 m at 0.235 s. Measured (FP32, CPU, 2026-12-21):
-// 0.0682 m at 0.225 s (3 313 steps), the corner within 2 mm of it from 0.21
-// to 0.26 s. The same slice between no-slip side walls (the CI variant until
-// then, 1.9 times the cost per step) gave 0.0573 m at 0.280 s: the walls 16
+// 0.0732 m at 0.245 s since the obstacle's springs join across the periodic
+// faces (an obstacle infinite across the slice); 0.0682 m at 0.225 s (3 313
+// steps) before, with free faces there. The same slice between no-slip side
+// walls (the CI variant until then, 1.9 times the cost per step) gave
+// 0.0573 m at 0.280 s: the walls 16
 // mm apart held the water back; the tutorial at dp = 2.4 mm, 48 mm wide, on
 // an H100 gave 0.0520 m at 0.245 s: an obstacle 3 particles thick bends
 // more. The band 0.035-0.09 m at 0.20-0.30 s fails an obstacle that does not
