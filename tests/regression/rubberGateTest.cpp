@@ -7,9 +7,11 @@
 //   - the free end (the gate particle nearest the middle of its lower edge)
 //     moves downstream and a little up, by about what the experiment shows at
 //     0.04 s: 11.7 mm horizontally (linear between its frames at 0.0024 s and
-//     0.0436 s). Measured (FP32, 2026-12-21): 15.1 mm, up 2.0 mm, 1 010
-//     steps; the same slice between side walls (52 882 particles, the CI
-//     variant until then) gave 14.2 mm, up 1.7 mm. The band 7-18 mm fails a
+//     0.0436 s). Measured (FP32, 2026-12-21): 13.7 mm, up 1.5 mm since the
+//     gate's springs join across the periodic faces (15.1 mm, up 2.0 mm, 1 010
+//     steps, with free faces at the seam before); the same slice between
+//     side walls (52 882 particles, the CI variant until then) gave 14.2 mm,
+//     up 1.7 mm. The band 7-18 mm fails a
 //     gate that does not move, moves the wrong way or twice as far;
 //   - no water particle crosses the gate: none lies inside the gate or
 //     downstream of it above its free end (the count).
