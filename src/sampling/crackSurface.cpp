@@ -125,7 +125,8 @@ double caseParticleSpacing(const SampledState& state, const std::string& caseDir
 
 CrackSurfaceTracker::CrackSurfaceTracker(const PseudoSpringNetwork& net, const CrackSurfaceSettings& settings,
                                          double dp, const MinimumImage& image)
-    : net_(net), image_{{image.period[0], image.period[1], image.period[2]}}, dp_(dp), maxLength_(settings.facetSpringLength * dp),
+    : net_(net), image_{{image.period[0], image.period[1], image.period[2]}}, dp_(dp),
+      maxLength_(settings.facetSpringLength * dp),
       firstBroken_(net.springCount(), std::numeric_limits<double>::quiet_NaN())
 {
     if (!(dp > 0)) throw FatalError("Bad particle spacing", "the crack surface needs dp > 0, got " + xmlNumber(dp));
