@@ -245,6 +245,17 @@ SolverSettings readSolverSettings(const std::string& caseDir)
         }
         s.materials.push_back(fm);
     }
+    // a solid's springs join across a periodic face through the nearest image
+    // (sphCore/minimumImage.H), which needs one image within the spring radius
+    const double extent[3] = {s.domainMax.x - s.domainMin.x, s.domainMax.y - s.domainMin.y,
+                              s.domainMax.z - s.domainMin.z};
+    for (int k = 0; k < 3; ++k)
+        if (s.hasSolidMaterial() && (s.periodic & (1u << k)) && !(extent[k] > 2 * s.solid.springRadius * s.dp))
+            domain.fail("periodic", std::string("the period along ") + "xyz"[k] + ", " + std::to_string(extent[k]) +
+                                        " m, must exceed twice the solid's spring radius (2 x " +
+                                        std::to_string(s.solid.springRadius) + " dp = " +
+                                        std::to_string(2 * s.solid.springRadius * s.dp) +
+                                        " m) for its springs across the periodic face");
     if (s.viscous && s.fluidMaterial >= 0 && s.fluid().mu == 0) s.viscous = false;
     if (s.solid.subCycling && !s.hasWater())
         schemes.subDict("solid").subDict("subCycling").fail(

@@ -74,6 +74,20 @@ TEST_F(ErrorExit, gravityAlongAPeriodicAxisIsRefused)
     expectNothingWritten();
 }
 
+// a period of 3 dp along x: above the support 2h = 2.6 dp, below the 3.6 dp
+// a solid's springs need across a periodic face
+TEST_F(ErrorExit, aPeriodTooShortForASolidsSpringsIsRefused)
+{
+    c.replace("system/blockParticlesDict", "    min (-1 -1 -2);\n    max (2 2 1);",
+              "    min (0 -1 -2);\n    max (0.3 2 1);\n    periodic (x);");
+    c.replace("constant/physicalProperties", "    water { type fluid; rho 1000; c0 10; }",
+              "    water { type fluid; rho 1000; c0 10; }\n    rubber { type solid; rho 1000; E 1e6; nu 0.3; }");
+    const int line = lineStarting(c / "system/blockParticlesDict", "    periodic");
+    expectFatal(c.sphFsiFoam(), {"must exceed twice the solid's spring radius", "periodic",
+                                 "system/blockParticlesDict:" + std::to_string(line)});
+    expectNothingWritten();
+}
+
 TEST_F(ErrorExit, misspelledSphSchemesKeywordNamesFileAndLine)
 {
     writeText(c / "system/sphSchemes", readText(c / "system/sphSchemes") + "hOverdp 1.3;\n");
