@@ -6,6 +6,20 @@ option(SPH_ENABLE_CUDA "Build the CUDA backend when nvcc is found" ON)
 set(SPH_PRECISION "single" CACHE STRING "Working precision of particle state: single or double")
 set_property(CACHE SPH_PRECISION PROPERTY STRINGS single double)
 set(SPH_CUDA_ARCH "90" CACHE STRING "CUDA architectures (CMAKE_CUDA_ARCHITECTURES), default sm_90 (H100)")
+# The CPU instruction set of the host code (the CPU backend and every
+# application): -march=SPH_CPU_ARCH. The default x86-64-v3 (AVX2, FMA: Intel
+# since 2013, AMD since 2015) ran the walled breaking-obstacle slice's step
+# 25-30 % faster than the compiler's baseline on the development VM
+# (docs/performance.md) and runs on the GPU machines' hosts; "native" tunes
+# for the building machine only; an empty value keeps the compiler's default
+# (the default on a CPU that is not x86-64).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set(SPH_CPU_ARCH_DEFAULT "x86-64-v3")
+else()
+  set(SPH_CPU_ARCH_DEFAULT "")
+endif()
+set(SPH_CPU_ARCH "${SPH_CPU_ARCH_DEFAULT}" CACHE STRING
+  "CPU instruction set of the host code, -march=SPH_CPU_ARCH (x86-64-v3, native, ...; empty: the compiler's default)")
 option(SPH_BUILD_TESTS "Build the test suite" ON)
 option(SPH_BUILD_FUZZER "Build the libFuzzer target for the dictionary parser (needs clang)" OFF)
 
@@ -38,7 +52,7 @@ if(SPH_ENABLE_CUDA)
     set(SPH_HAVE_CUDA ON)
   endif()
 endif()
-message(STATUS "sphFsiFoam: CUDA backend ${SPH_HAVE_CUDA}, precision ${SPH_PRECISION}")
+message(STATUS "sphFsiFoam: CUDA backend ${SPH_HAVE_CUDA}, precision ${SPH_PRECISION}, CPU -march=${SPH_CPU_ARCH}")
 
 if(SPH_PRECISION STREQUAL "double")
   set(SPH_REAL_TYPE double)
@@ -61,6 +75,16 @@ target_compile_options(sphBuildSettings INTERFACE
   $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wno-unused-parameter>
   $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr -Xcompiler=-fopenmp>)
 target_link_libraries(sphBuildSettings INTERFACE OpenMP::OpenMP_CXX)
+if(SPH_CPU_ARCH)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag("-march=${SPH_CPU_ARCH}" SPH_CPU_ARCH_SUPPORTED)
+  if(NOT SPH_CPU_ARCH_SUPPORTED)
+    message(FATAL_ERROR "SPH_CPU_ARCH: ${CMAKE_CXX_COMPILER} does not accept -march=${SPH_CPU_ARCH}; "
+                        "set -DSPH_CPU_ARCH= (the compiler's default) or another instruction set")
+  endif()
+  target_compile_options(sphBuildSettings INTERFACE $<$<COMPILE_LANGUAGE:CXX>:-march=${SPH_CPU_ARCH}>)
+endif()
+target_compile_definitions(sphBuildSettings INTERFACE SPH_CPU_ARCH="${SPH_CPU_ARCH}")
 if(SPH_HAVE_CUDA)
   target_compile_definitions(sphBuildSettings INTERFACE SPH_HAVE_CUDA=1)
 endif()

@@ -25,6 +25,7 @@ std::string buildString()
 #ifdef SPH_HAVE_CUDA
     s += "+gpu";
 #endif
+    s += std::string(", CPU ") + (SPH_CPU_ARCH[0] ? SPH_CPU_ARCH : "compiler default");
     s += ", built " __DATE__ " " __TIME__;
     return s;
 }

@@ -27,10 +27,11 @@
 // taken about the neighbour's state (rho_j, p_j), which is exact for eq. (4):
 //   rho^H_ij = rho_j [ (1 + rho_j g . x_ij / (p0 + p_j))^(1/gamma) - 1 ]
 // since rho0 (1 + (p_j + dp)/p0)^(1/gamma) = rho_j (1 + dp/(p0 + p_j))^(1/gamma).
-// It reduces to the paper's form at p_j = 0, rho_j = rho0, and costs the same one
-// pow per pair. (In single precision "pow(1 + x, 1/gamma) - 1" loses digits for the
-// small x (|x| < 1e-2) of neighbours: its absolute error is about rho_j 1e-7, the
-// round-off of the density itself.)
+// It reduces to the paper's form at p_j = 0, rho_j = rho0. (1 + x)^(1/gamma) - 1
+// is evaluated by its binomial series where |x| <= 1/16 (sphCore/powerIncrement.H;
+// a neighbour pair has |x| of about gamma 2h |g| / c0^2, 1e-3), which keeps the
+// digits that "pow(1 + x, 1/gamma) - 1" loses to the rounding of 1 + x and costs
+// six multiply-adds instead of a pow call per pair.
 // (Check of the sign: with g = (0,0,-|g|) and i above j, g . x_ij < 0 so
 // rho^H_ij < 0, as hydrostatic rho_i - rho_j.)
 //
@@ -39,8 +40,8 @@
 #pragma once
 #include "sphCore/hostDevice.H"
 #include "sphCore/vec3.H"
+#include "sphCore/powerIncrement.H"
 #include "fluid/taitEos.H"
-#include <cmath>
 
 namespace sph
 {
@@ -58,16 +59,17 @@ struct ContinuityPairT
     T h;             // smoothing length
     T delta;         // delta-SPH coefficient (paper: 0.1)
     Vec3T<T> gravity;
+    PowerIncrementT<T> inverseEosPower;  // (1 + x)^(1/gamma) - 1
 
     SPH_HD ContinuityPairT(const TaitEosT<T>& e, T smoothingLength, T deltaCoefficient, const Vec3T<T>& g)
-        : eos(e), h(smoothingLength), delta(deltaCoefficient), gravity(g)
+        : eos(e), h(smoothingLength), delta(deltaCoefficient), gravity(g), inverseEosPower(T(1) / e.gamma)
     {}
 
     // rho^H_ij: hydrostatic rho_i - rho_j for the pair separation x_ij, neighbour state (rho_j, p_j)
     SPH_HD T hydrostaticDensityDifference(const Vec3T<T>& xij, T rhoj, T pj) const
     {
         const T x = rhoj * dot(gravity, xij) / (eos.p0 + pj);
-        return rhoj * (std::pow(T(1) + x, T(1) / eos.gamma) - T(1));
+        return rhoj * inverseEosPower(x);
     }
 
     // eq. (5), delta-SPH term alone (zero for DensityDiffusion::none)

@@ -1,1 +1,1 @@
-sph_add_gtest(sphCoreTests SOURCES neighbourSearchTest.cpp LIBS sphCore LABELS unit)
+sph_add_gtest(sphCoreTests SOURCES neighbourSearchTest.cpp powerIncrementTest.cpp LIBS sphCore LABELS unit)
