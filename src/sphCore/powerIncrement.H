@@ -4,8 +4,8 @@
 // c_k = a (a - 1) ... (a - k + 1) / k!, the coefficients computed once by the
 // constructor; beyond, pow(1 + x, a) - 1. For 0 < a <= 1 (the 1/gamma of the
 // Tait law's inverse) |c_k| <= a / k, so the series' truncation error
-// relative to the leading term a x is below (1/16)^K / (K + 1): 2.4e-9 for
-// the K = 6 terms of single precision, 3.6e-18 for the K = 14 of double.
+// relative to the leading term a x is below (1/16)^K / (K + 1): 8.5e-9 for
+// the K = 6 terms of single precision, 9.3e-19 for the K = 14 of double.
 // Near 0 the series keeps the digits that "pow(1 + x, a) - 1" loses to the
 // rounding of 1 + x. Used per neighbour pair by the continuity equation's
 // hydrostatic correction (fluid/continuity.H), where |x| is about 1e-3:
