@@ -8,11 +8,11 @@ set_property(CACHE SPH_PRECISION PROPERTY STRINGS single double)
 set(SPH_CUDA_ARCH "90" CACHE STRING "CUDA architectures (CMAKE_CUDA_ARCHITECTURES), default sm_90 (H100)")
 # The CPU instruction set of the host code (the CPU backend and every
 # application): -march=SPH_CPU_ARCH. The default x86-64-v3 (AVX2, FMA: Intel
-# since 2013, AMD since 2015) ran the walled breaking-obstacle slice's step
-# 25-30 % faster than the compiler's baseline on the development VM
-# (docs/performance.md) and runs on the GPU machines' hosts; "native" tunes
-# for the building machine only; an empty value keeps the compiler's default
-# (the default on a CPU that is not x86-64).
+# since 2013, AMD since 2015) took 19 % fewer instructions than the
+# compiler's baseline for the walled breaking-obstacle slice on the
+# development VM (docs/performance.md); "native" tunes for the building
+# machine only; an empty value keeps the compiler's default (the default on
+# a CPU that is not x86-64, and the choice for a machine without AVX2).
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   set(SPH_CPU_ARCH_DEFAULT "x86-64-v3")
 else()
