@@ -3,6 +3,7 @@
 // few others, inside the series' range and beyond it (where pow is used).
 #include "sphCore/powerIncrement.H"
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <cmath>
 
 using namespace sph;
