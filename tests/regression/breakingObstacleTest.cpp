@@ -1,12 +1,15 @@
 // The elastic obstacle with brittle fracture (tutorials/breakingObstacle,
 // failure strain 0.09), coarse and narrow enough for CI: dp = 4 mm (the
 // obstacle 3 particles thick), the width cut to 4 dp, maxCo 0.5, to 0.26 s,
-// one thread; then crackSample. Measured (FP32, CPU, 2026-12-15): the first
-// springs break at 0.16 s, when the water has just hit (the paper: damage
-// near the fixed end from about 0.2 s), and by 0.26 s the root crack is
-// 0.0194 m long (0.0168 m without the tutorial's solid-wall contact), past
-// the obstacle's 0.012 m thickness (the paper: a crack at 0.22 s, broken
-// through by 0.25 s). The bands fail a solid that does
+// no laminar viscous stress (viscosity none: water's mu = 1e-3 Pa s is about
+// 400 times below the artificial viscosity's beta1 c0 h / 10 at this dp, and
+// its velocity-gradient pass is 40 % of the step), one thread; then
+// crackSample. Measured (FP32, CPU, 2026-12-21): the first springs break at
+// 0.16 s, when the water has just hit (the paper: damage near the fixed end
+// from about 0.2 s), and by 0.26 s the root crack is 0.0229 m long (0.0194 m
+// with the tutorial's laminar stress; 0.0168 m without the solid-wall
+// contact), past the obstacle's 0.012 m thickness (the paper: a crack at
+// 0.22 s, broken through by 0.25 s). The bands fail a solid that does
 // not fracture, one that cracks before the water reaches it, and a crack
 // that stops short of the thickness or shatters the obstacle.
 #include "regressionCase.H"
@@ -24,6 +27,7 @@ TEST(BreakingObstacle, CoarseObstacleCracksAtItsRootAfterTheImpact)
                                          {{"system/blockParticlesDict", "dp", "0.004"},
                                           {"system/blockParticlesDict", "W", "0.016"},
                                           {"system/crackSampleDict", "crack/origin", "(0.286 0.008 0)"},
+                                          {"system/sphSchemes", "viscosity/type", "none"},
                                           {"system/controlDict", "maxCo", "0.5"},
                                           {"system/controlDict", "endTime", "0.26"}},
                                          {SPH_CRACKSAMPLE_EXE});

@@ -19,14 +19,19 @@ TEST(DamBreak, SurgeFrontFollowsMartinMoyce)
     const double a = 0.05715, g = 9.81, dp = a / 10;
     // Measured (single precision): the front leads the data by 0.05-0.07 in Z at
     // T = 1.3-1.85 (0.5-0.7 dp; SPH fronts run slightly ahead of the experiment, whose
-    // gate took time to lift). Band: 1 dp (0.1 in Z) behind to 2 dp ahead.
+    // gate took time to lift). At maxCo 0.5 (2026-12-21): Z = 1.598, 1.793,
+    // 1.993, 2.192 at T = 1.30-1.85, the maxCo 0.25 values to 0.001.
+    // Band: 1 dp (0.1 in Z) behind to 2 dp ahead.
     constexpr double bandBelow = 0.1, bandAbove = 0.2;
     const auto table = readMartinMoyce(std::string(SPH_TEST_DATA_DIR) +
                                        "/data/martin_moyce_1952_surge_front_tabulated_a2.25in_n2_2.csv");
     const std::string c = copyTutorial("damBreak3D", "damBreak");
     setEntry(c + "/system/blockParticlesDict", "dp", std::to_string(dp));
     setEntry(c + "/system/controlDict", "endTime", "0.1");
-    setEntry(c + "/system/controlDict", "deltaT", "8e-5");  // acoustic limit 0.25 h / c0 = 9.3e-5 s
+    setEntry(c + "/system/controlDict", "deltaT", "8e-5");  // the first step; acoustic limit 0.25 h / c0 = 9.3e-5 s
+    // maxCo 0.5: half the steps of the tutorial's 0.25, the same front
+    // (docs/tradeoffs.md: front RMS 0.0764 for both at dp 0.0058)
+    setEntry(c + "/system/controlDict", "maxCo", "0.5");
     setEntry(c + "/system/controlDict", "writeInterval", "0.01");
     ASSERT_EQ(runOnCase(SPH_BLOCKPARTICLES_EXE, c).exitCode, 0);
     const RunResult r = runOnCase(SPH_SPHFSIFOAM_EXE, c, "-device cpu");

@@ -3,12 +3,15 @@
 // enough for CI: dp = 4 mm (the obstacle 3 particles thick), a slice 4 dp
 // wide that is periodic across its width (domain { periodic (y); }: the
 // plane flow of the references, without the side walls), maxCo 0.5, to
-// 0.3 s, one thread, the tutorial's schemes otherwise. probeHistory's peak
-// of the top upstream corner's horizontal displacement, against the
+// 0.3 s, no laminar viscous stress (viscosity none, as in the breaking
+// obstacle's test: water's mu is negligible beside the artificial viscosity
+// at this dp), one thread, the tutorial's schemes otherwise. probeHistory's
+// peak of the top upstream corner's horizontal displacement, against the
 // references' 0.041-0.049 m at 0.235 s. Measured (FP32, CPU, 2026-12-21):
-// 0.0732 m at 0.245 s since the obstacle's springs join across the periodic
-// faces (an obstacle infinite across the slice); 0.0682 m at 0.225 s (3 313
-// steps) before, with free faces there. The same slice between no-slip side
+// 0.0745 m at 0.250 s (0.0729 m at 0.250 s with the tutorial's laminar
+// stress) since the obstacle's springs join across the periodic faces (an
+// obstacle infinite across the slice); 0.0682 m at 0.225 s (3 313 steps)
+// before, with free faces there. The same slice between no-slip side
 // walls (the CI variant until then, 1.9 times the cost per step) gave
 // 0.0573 m at 0.280 s: the walls 16
 // mm apart held the water back; the tutorial at dp = 2.4 mm, 48 mm wide, on
@@ -33,6 +36,7 @@ TEST(ElasticObstacle, CoarseObstacleBendsLikeTheReferences)
                                           {"system/blockParticlesDict", "domain/max", "(0.604 0.016 0.6)"},
                                           {"system/blockParticlesDict", "domain/periodic", "(y)"},
                                           {"system/probeHistoryDict", "W", "0.016"},
+                                          {"system/sphSchemes", "viscosity/type", "none"},
                                           {"system/controlDict", "maxCo", "0.5"},
                                           {"system/controlDict", "endTime", "0.3"}},
                                          {SPH_PROBEHISTORY_EXE});

@@ -7,7 +7,10 @@
 // that figure: a wrong stiffness factor (E or K off by 2 moves the period by
 // 41 %) or density, or a wrong sign of a stress term (no oscillation) falls
 // outside it. The swing must also keep its amplitude (ratio >= 0.95 over
-// the sampled half periods): no spurious damping or growth.
+// the sampled half periods): no spurious damping or growth. At maxCo 0.5
+// (the tutorial's 0.25 takes twice the steps for the same period: 12 080
+// steps instead of about 24 000, 2026-12-21) the period is 0.362793 s
+// (+31.0 %) and the amplitude ratio 0.998.
 #include "regressionCase.H"
 #include <gtest/gtest.h>
 #include <filesystem>
@@ -20,6 +23,7 @@ TEST(OscillatingPlate, CoarsePeriodAndAmplitude)
 {
     const std::string c = solvedTutorial("oscillatingPlate", "period",
                                          {{"system/blockParticlesDict", "dp", "0.005"},
+                                          {"system/controlDict", "maxCo", "0.5"},
                                           {"system/controlDict", "endTime", "0.6"}},
                                          {SPH_PROBEHISTORY_EXE});
     const std::string metric = c + "/postProcessing/tip/tip.metric";

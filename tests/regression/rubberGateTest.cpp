@@ -1,9 +1,13 @@
 // The rubber gate of Antoci et al. (2007) (tutorials/rubberGate, the paper's
 // section 5.3), coarse and narrow enough for CI: dp = 2.5 mm (the gate 2
 // particles thick), a slice 4 dp wide that is periodic across its width (no
-// side walls), the domain to x = 0.25 m, the first 0.04 s, one thread, the
-// tutorial's schemes (conservative momentum form, solid sub-cycling):
-// 11 476 particles. Checked on the written states:
+// side walls), the domain to x = 0.25 m, the first 0.04 s, maxCo 0.5, no
+// laminar viscous stress (viscosity none: water's mu = 1e-3 Pa s is about
+// 200 times below the artificial viscosity's beta1 c0 h / 10 here), one
+// thread, the tutorial's schemes otherwise (conservative momentum form,
+// solid sub-cycling): 11 476 particles, 505 steps. Both changes together
+// (2026-12-21) moved the free end by at most 0.01 mm at 0.01-0.04 s.
+// Checked on the written states:
 //   - the free end (the gate particle nearest the middle of its lower edge)
 //     moves downstream and a little up, by about what the experiment shows at
 //     0.04 s: 11.7 mm horizontally (linear between its frames at 0.0024 s and
@@ -112,6 +116,8 @@ TEST(RubberGate, CoarseGateOpensLikeTheExperimentAndHoldsTheWater)
     replaceOnce(blocks, "max (0.5 #eval{ $W + 0.01 } 0.2);", "max (0.25 $W 0.2);\n    periodic (y);");
     setEntry(c + "/system/controlDict", "endTime", "0.04");
     setEntry(c + "/system/controlDict", "writeInterval", "0.01");
+    setEntry(c + "/system/controlDict", "maxCo", "0.5");
+    setEntry(c + "/system/sphSchemes", "viscosity/type", "none");
     const RunResult b = runOnCase(SPH_BLOCKPARTICLES_EXE, c);
     ASSERT_EQ(b.exitCode, 0) << b.output;
     const RunResult r = runOnCase(SPH_SPHFSIFOAM_EXE, c, "-device cpu");
