@@ -3,8 +3,9 @@
 // and write per-particle results. Switched-off terms are template parameters,
 // so a scheme without them compiles to loops that do not contain them.
 //
-// Once per step, after the sort by cell (FlagFluid and FlagNearBoundary, each
-// followed by flaggedIndices of particleLists.H):
+// Once per step, after the sort by cell (MarkFluidCells spread over the
+// grid's reach; FlagFluid and FlagNearBoundary, each followed by
+// flaggedIndices of particleLists.H):
 //   the list of fluid particles and the list of boundary particles (walls and,
 //   in a coupled scene, structure particles) that have a fluid particle in one
 //   of the cells within the grid's reach around them (a superset of the
@@ -115,34 +116,20 @@ struct FlagFluid
 };
 
 // nearBoundary[i] = flag[i] = 1 for a wall or structure particle with fluid
-// in one of the cells within the grid's reach around it
+// in one of the cells within the grid's reach around it: cellNearFluid is
+// MarkFluidCells spread over the reach (NeighbourGrid::spreadCellMarks)
 struct FlagNearBoundary
 {
     GridView grid;
     const real *x, *y, *z;
     const std::int8_t* kind;
-    const std::uint8_t* cellHasFluid;
+    const std::uint8_t* cellNearFluid;
     std::uint8_t* nearBoundary;
     CellIndex* flag;
-    struct AnyFluidCell
-    {
-        const std::uint8_t* cellHasFluid;
-        bool found;
-        SPH_HD void operator()(CellIndex firstCell, CellIndex lastCell, const Vec3&)
-        {
-            for (CellIndex c = firstCell; c <= lastCell && !found; ++c) found = cellHasFluid[c] != 0;
-        }
-    };
-    SPH_HD bool fluidAround(std::size_t i) const
-    {
-        AnyFluidCell any{cellHasFluid, false};
-        forEachCellRowAround(grid, x[i], y[i], z[i], any);
-        return any.found;
-    }
     SPH_HD void operator()(std::size_t i) const
     {
         const bool near = (kind[i] == std::int8_t(ParticleKind::wall) || kind[i] == std::int8_t(ParticleKind::solid)) &&
-                          fluidAround(i);
+                          cellNearFluid[grid.cellOf(x[i], y[i], z[i])] != 0;
         nearBoundary[i] = near;
         flag[i] = near;
     }

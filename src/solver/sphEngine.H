@@ -264,7 +264,8 @@ public:
     {
         return fields_.deviceBytes() + grid_.deviceBytes() + start_.bytes() + velocityStart_.bytes() +
                densityStart_.bytes() + acceleration_.bytes() + densityRate_.bytes() + viscousStress_.bytes() +
-               noSlipVelocity_.bytes() + cellHasFluid_.bytes() + flags_.bytes() + nearBoundary_.bytes() +
+               noSlipVelocity_.bytes() + cellHasFluid_.bytes() + cellScratch_.bytes() + cellNearFluid_.bytes() +
+               flags_.bytes() + nearBoundary_.bytes() +
                fluidList_.bytes() + nearBoundaryList_.bytes() + keep_.bytes() +
                structurePressure_.bytes() + structureDensity_.bytes() + structureMass_.bytes() +
                fluidForceAtN_.bytes() + contactNormals_.bytes() + (solid_ ? solid_->bytes() : 0);
@@ -611,12 +612,15 @@ private:
             const std::size_t n = fields_.count();
             const GridView grid = grid_.view();
             cellHasFluid_.growTo(grid_.cellCount());
+            cellScratch_.growTo(grid_.cellCount());
+            cellNearFluid_.growTo(grid_.cellCount());
             flags_.resize(n + 1);
             nearBoundary_.resize(n);
             Exec::forEach(grid_.cellCount(), MarkFluidCells{grid, m.kind, cellHasFluid_.data()});
+            grid_.spreadCellMarks(cellHasFluid_.data(), cellScratch_.data(), cellNearFluid_.data());
             Exec::forEach(n, FlagFluid{m.kind, flags_.data()});
             fluidCount_ = flaggedIndices(flags_, n, fluidList_);
-            Exec::forEach(n, FlagNearBoundary{grid, m.x, m.y, m.z, m.kind, cellHasFluid_.data(), nearBoundary_.data(),
+            Exec::forEach(n, FlagNearBoundary{grid, m.x, m.y, m.z, m.kind, cellNearFluid_.data(), nearBoundary_.data(),
                                               flags_.data()});
             nearBoundaryCount_ = flaggedIndices(flags_, n, nearBoundaryList_);
             Exec::forEach(n, ResetNonFluid{stateView(m), nearBoundary_.data(), real(settings_.fluid().rho0),
@@ -804,7 +808,7 @@ private:
     DeviceArray<real, Exec> start_, velocityStart_, densityStart_, acceleration_, densityRate_;
     DeviceArray<real, Exec> viscousStress_, noSlipVelocity_;  // only with the viscous term
     // the particles the fluid passes visit (selectParticles)
-    DeviceArray<std::uint8_t, Exec> cellHasFluid_, nearBoundary_;
+    DeviceArray<std::uint8_t, Exec> cellHasFluid_, cellScratch_, cellNearFluid_, nearBoundary_;
     DeviceArray<CellIndex, Exec> flags_, fluidList_, nearBoundaryList_;  // flags_: scan scratch of the lists
     // the boundary state of structure particles seen by the water (coupled scenes only)
     bool coupled_ = false;

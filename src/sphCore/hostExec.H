@@ -35,12 +35,19 @@ struct HostExec
         forEach(n, [=](std::size_t i) { dst[i] = value; });
     }
 
-    // f(i) for i in [0, n), in parallel
+    // f(i) for i in [0, n), in parallel. Each thread calls its own copy of
+    // f: the functor's pointers and sizes then stay in registers, where
+    // through a reference they are reloaded after every store (which might
+    // alias them) - a gather of one field took 28 instructions an element.
     template <class F> static void forEach(std::size_t n, const F& f)
     {
         const long long m = static_cast<long long>(n);
-#pragma omp parallel for schedule(static)
-        for (long long i = 0; i < m; ++i) f(static_cast<std::size_t>(i));
+#pragma omp parallel
+        {
+            const F local = f;
+#pragma omp for schedule(static)
+            for (long long i = 0; i < m; ++i) local(static_cast<std::size_t>(i));
+        }
     }
 
     // sort keys ascending and permute values with them (stable)

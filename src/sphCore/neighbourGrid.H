@@ -172,6 +172,37 @@ SPH_HD SPH_INLINE void forEachNeighbour(const GridView& g, const real* px, const
     forEachCellRowAround(g, px[i], py[i], pz[i], row);
 }
 
+// to[c] = 1 if a cell within the grid's reach of cell c along axis k
+// (wrapped on a periodic axis, clipped at the window's faces on a bounded
+// one) has from = 1; a forEach over the cells. Applied along x, y and z in
+// turn (three passes, from and to alternating), it marks every cell whose
+// block of forEachCellRowAround holds a marked cell: a particle's question
+// "is any marked cell within reach?" becomes one read of its own cell's
+// mark, at 3 (2 reach + 1) reads a cell instead of (2 reach + 1)^3 a particle.
+struct SpreadCellMarks
+{
+    GridView grid;
+    int k;
+    const std::uint8_t* from;
+    std::uint8_t* to;
+    SPH_HD void operator()(std::size_t c) const
+    {
+        const std::size_t nx = std::size_t(grid.axis[0].n), ny = std::size_t(grid.axis[1].n);
+        const std::size_t stride = k == 0 ? 1 : (k == 1 ? nx : nx * ny);
+        const int n = grid.axis[k].n, ck = int((c / stride) % std::size_t(n));
+        const std::size_t rowStart = c - std::size_t(ck) * stride;
+        std::uint8_t found = 0;
+        for (int a = grid.lowest(k, ck), b = grid.highest(k, ck); a <= b && !found; ++a)
+        {
+            int w = a;  // the stored cell of unwrapped cell a (a itself on a bounded axis)
+            while (w < 0) w += n;
+            while (w >= n) w -= n;
+            found = from[rowStart + std::size_t(w) * stride];
+        }
+        to[c] = found;
+    }
+};
+
 namespace gridDetail
 {
 struct Bounds
@@ -306,6 +337,16 @@ public:
         Exec::sortByKey(keys_.data(), order_.data(), n);
         Exec::forEach(cellCount_ + 1, gridDetail::FindCellStarts{keys_.data(), n, cellStart_.data()});
         return order_.data();
+    }
+
+    // spread[c] = 1 if a cell within reach of cell c (the block that
+    // forEachCellRowAround visits) has marks = 1; all three of cellCount()
+    // entries, scratch overwritten (SpreadCellMarks along x, y, z)
+    void spreadCellMarks(const std::uint8_t* marks, std::uint8_t* scratch, std::uint8_t* spread) const
+    {
+        Exec::forEach(cellCount_, SpreadCellMarks{view_, 0, marks, spread});
+        Exec::forEach(cellCount_, SpreadCellMarks{view_, 1, spread, scratch});
+        Exec::forEach(cellCount_, SpreadCellMarks{view_, 2, scratch, spread});
     }
 
     const GridView& view() const { return view_; }

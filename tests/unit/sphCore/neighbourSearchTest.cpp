@@ -157,3 +157,50 @@ TEST(DeviceFields, DownloadOfNamedFieldsCopiesThoseAlone)
     d.download(all);
     EXPECT_TRUE(all.identical(f));
 }
+
+// NeighbourGrid::spreadCellMarks, which the solver uses to find the walls
+// with water around them: for every particle, its cell's spread mark equals
+// "some cell that forEachCellRowAround visits from it is marked", for each
+// cells-per-support, bounded and periodic
+TEST(NeighbourSearch, SpreadCellMarksMatchTheCellsWithinReach)
+{
+    const double box = 0.2, radius = 0.03;
+    const ParticleFields f = test::randomParticles(3000, box, 21);
+    const real* p = f.get<real>(fieldName::position);
+    const std::size_t n = f.count();
+    struct AnyMarked
+    {
+        const std::uint8_t* marks;
+        bool found;
+        void operator()(CellIndex first, CellIndex last, const Vec3&)
+        {
+            for (CellIndex c = first; c <= last; ++c) found = found || marks[c] != 0;
+        }
+    };
+    for (unsigned periodic : {0u, 2u, 7u})
+        for (int reach : {1, 2, 3})
+        {
+            SCOPED_TRACE("periodic mask " + std::to_string(periodic) + ", cells per support " + std::to_string(reach));
+            NeighbourGrid<HostExec> grid(Vec3(0, 0, 0), Vec3(real(box), real(box), real(box)), real(radius), reach,
+                                         periodic);
+            grid.build(p, p + n, p + 2 * n, n);
+            const std::size_t cells = grid.cellCount();
+            std::vector<std::uint8_t> marks(cells), scratch(cells), spread(cells);
+            // about one cell in a block of (2 reach + 1)^3 marked
+            const std::size_t every = std::size_t((2 * reach + 1) * (2 * reach + 1) * (2 * reach + 1) + 2);
+            for (std::size_t c = 0; c < cells; ++c) marks[c] = (c * 2654435761u) % every == 0;
+            grid.spreadCellMarks(marks.data(), scratch.data(), spread.data());
+            std::size_t near = 0, mismatches = 0;
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                AnyMarked any{marks.data(), false};
+                forEachCellRowAround(grid.view(), p[i], p[n + i], p[2 * n + i], any);
+                near += any.found;
+                mismatches += any.found != (spread[grid.view().cellOf(p[i], p[n + i], p[2 * n + i])] != 0);
+            }
+            EXPECT_EQ(mismatches, 0u);
+            // both answers occur, so the comparison can fail either way
+            EXPECT_GT(near, n / 10);
+            EXPECT_LT(near, n - n / 10);
+        }
+}
