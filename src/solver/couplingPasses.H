@@ -58,7 +58,6 @@ struct StructureLoads
         SPH_HD void operator()(std::size_t i, real dx, real dy, real dz, real r2)
         {
             const StateView& s = pass.s;
-            if (!s.isFluid(i)) return;
             const Vec3 xai(dx, dy, dz);
             const Vec3 gradW = xai * pass.kernel.gradientFactor(sqrt(r2));
             const real rhoi = s.rho[i];
@@ -75,7 +74,7 @@ struct StructureLoads
         {
             const real rhoa = s.structure.rho[a];
             Sum sum{*this, s.velocity(a), rhoa, FluidMomentumSumT<real>()};
-            forEachNeighbour(s.grid, s.x, s.y, s.z, a, kernel.supportRadius(), sum);
+            forEachLeadingNeighbour(s.grid, s.x, s.y, s.z, a, kernel.supportRadius(), sum);  // the water around a
             force = momentum.total(sum.acc, s.structure.p[a] / (rhoa * rhoa), SymMat3()) * s.structure.mass[a];
         }
         const std::size_t n = apply.n;

@@ -3,7 +3,8 @@
 // and write per-particle results. Switched-off terms are template parameters,
 // so a scheme without them compiles to loops that do not contain them.
 //
-// Once per step, after the sort by cell (MarkFluidCells spread over the
+// Once per step, after the sort by cell (the water first, then the rest;
+// the cells with water, NeighbourGrid::markLeadingCells, spread over the
 // grid's reach; FlagFluid and FlagNearBoundary, each followed by
 // flaggedIndices of particleLists.H):
 //   the list of fluid particles and the list of boundary particles (walls and,
@@ -92,21 +93,6 @@ struct OverList
     SPH_HD void operator()(std::size_t k) const { pass(std::size_t(list[k])); }
 };
 
-// hasFluid[c] = 1 if cell c holds a fluid particle (particles sorted by cell)
-struct MarkFluidCells
-{
-    GridView grid;
-    const std::int8_t* kind;
-    std::uint8_t* hasFluid;
-    SPH_HD void operator()(std::size_t c) const
-    {
-        std::uint8_t found = 0;
-        for (CellIndex j = grid.cellStart[c]; j < grid.cellStart[c + 1] && !found; ++j)
-            found = kind[j] == std::int8_t(ParticleKind::fluid);
-        hasFluid[c] = found;
-    }
-};
-
 // flag[i] = 1 for a fluid particle
 struct FlagFluid
 {
@@ -117,7 +103,7 @@ struct FlagFluid
 
 // nearBoundary[i] = flag[i] = 1 for a wall or structure particle with fluid
 // in one of the cells within the grid's reach around it: cellNearFluid is
-// MarkFluidCells spread over the reach (NeighbourGrid::spreadCellMarks)
+// the cells with water spread over the reach (NeighbourGrid::spreadCellMarks)
 struct FlagNearBoundary
 {
     GridView grid;
@@ -176,6 +162,8 @@ struct FluidEos
 // Generalized wall (Adami et al. 2012), eqs. (9)-(10): fixed walls (a_w = 0)
 // get p_w, rho_w and the no-slip velocity; structure particles (section 4)
 // get p_a, rho_a with their own acceleration, and m~_a, in s.structure.
+// The sums run over the water only (forEachLeadingNeighbour: the grid sorts
+// the water apart from the rest).
 struct WallExtrapolation
 {
     StateView s;
@@ -191,7 +179,6 @@ struct WallExtrapolation
         WallExtrapolationSums sums;
         SPH_HD void operator()(std::size_t j, real dx, real dy, real dz, real r2)
         {
-            if (!s.isFluid(j)) return;
             sums.add(Vec3(dx, dy, dz), kernel.value(sqrt(r2)), s.p[j], s.rho[j], s.velocity(j));
         }
     };
@@ -200,7 +187,7 @@ struct WallExtrapolation
         const bool structure = s.isSolid(i);
         if (!s.isWall(i) && !structure) return;
         Sum sum{s, kernel, WallExtrapolationSums()};
-        forEachNeighbour(s.grid, s.x, s.y, s.z, i, kernel.supportRadius(), sum);
+        forEachLeadingNeighbour(s.grid, s.x, s.y, s.z, i, kernel.supportRadius(), sum);
         if (structure)
         {
             const WallState w = wall.finish(sum.sums, s.structure.accelerationOf(i), s.velocity(i));

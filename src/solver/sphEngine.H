@@ -281,9 +281,14 @@ public:
         const std::size_t n = fields_.count();
         timed("neighbourSearch", [&] {
             if (settings_.periodic) wrapIntoPeriod();
+            // the water first (by cell), then the rest (by cell): the passes
+            // that read only the water around a particle
+            // (forEachLeadingNeighbour) skip the rest
             const CellIndex* order = grid_.build(fields_.template get<real>(fieldName::position, 0),
                                                  fields_.template get<real>(fieldName::position, 1),
-                                                 fields_.template get<real>(fieldName::position, 2), n);
+                                                 fields_.template get<real>(fieldName::position, 2), n,
+                                                 fields_.template get<std::int8_t>(fieldName::kind),
+                                                 std::int8_t(ParticleKind::fluid));
             fields_.reorder(order);
         });
         if (solid_) timed("solidLists", [&] { solid_->afterSort(fields_); });
@@ -616,7 +621,7 @@ private:
             cellNearFluid_.growTo(grid_.cellCount());
             flags_.resize(n + 1);
             nearBoundary_.resize(n);
-            Exec::forEach(grid_.cellCount(), MarkFluidCells{grid, m.kind, cellHasFluid_.data()});
+            grid_.markLeadingCells(cellHasFluid_.data());  // the cells that hold water
             grid_.spreadCellMarks(cellHasFluid_.data(), cellScratch_.data(), cellNearFluid_.data());
             Exec::forEach(n, FlagFluid{m.kind, flags_.data()});
             fluidCount_ = flaggedIndices(flags_, n, fluidList_);

@@ -14,11 +14,19 @@
 // build() finds the particles' bounding box (one small reduction), takes the
 // cells that cover it, computes each particle's cell, sorts (cell, index)
 // pairs with the backend's sort, and returns the permutation that the caller applies to
-// every particle field; cellStart then holds, for every cell c of the
-// window, the first sorted particle of a cell >= c (cellCount() + 1
-// entries, CSR style), so
-// the particles of cells a..b are the contiguous range
-// [cellStart[a], cellStart[b + 1]). forEachNeighbour() is device-callable.
+// every particle field. Given a kind per particle, the particles of one
+// (leading) kind come first, sorted by cell, then the others, sorted by
+// cell: the sort key is c for a leading particle of cell c and
+// cellCount() + c for any other. cellStart then holds, for every key k, the
+// first sorted particle of a key >= k (2 cellCount() + 1 entries, CSR
+// style), so the leading particles of cells a..b are the contiguous range
+// [cellStart[a], cellStart[b + 1]) and the others
+// [cellStart[m + a], cellStart[m + b + 1]), m = cellCount().
+// forEachNeighbour() visits both ranges of every run of cells,
+// forEachLeadingNeighbour() the first only (the solver's leading kind is the
+// water: a wall particle's extrapolation reads only the water around it, and
+// skips the wall layers beside it without testing their distance). Both are
+// device-callable.
 //
 // Periodic axes: along an axis of the PeriodicAxes mask the box's extent is
 // the period P (it must exceed the support). The window always spans the
@@ -75,7 +83,8 @@ struct GridView
 {
     GridAxis axis[3];
     int reach;                   // cells each side that hold the neighbours
-    const CellIndex* cellStart;  // cellCount + 1 entries: first sorted particle of a cell >= c
+    CellIndex cells;             // cells of the window: the key of the others' cell 0
+    const CellIndex* cellStart;  // 2 cells + 1 entries: first sorted particle of a key >= k
 
     SPH_HD CellIndex cellOf(real x, real y, real z) const
     {
@@ -132,23 +141,32 @@ SPH_HD SPH_INLINE void forEachCellRowAround(const GridView& g, real xi, real yi,
 
 namespace gridDetail
 {
-template <class Visitor>
+// the candidates of a run of cells: the leading particles of its cells, then
+// (unless LeadingOnly) the others
+template <class Visitor, bool LeadingOnly>
 struct NeighbourRow
 {
     const real *px, *py, *pz;
     std::size_t i;
     real xi, yi, zi, r2max;
-    const CellIndex* cellStart;
+    const GridView& g;
     Visitor& visit;
     SPH_HD void operator()(CellIndex firstCell, CellIndex lastCell, const Vec3& shift)
     {
-        // the cells of a run are contiguous in sorted order. The loop works on
-        // local copies, which the visitor's stores cannot alias: they stay in
-        // registers instead of being reloaded for every candidate.
+        // the cells of a run are contiguous in each part of the sorted order
+        scan(g.cellStart[firstCell], g.cellStart[lastCell + 1], shift);
+        if constexpr (!LeadingOnly)
+            scan(g.cellStart[g.cells + firstCell], g.cellStart[g.cells + lastCell + 1], shift);
+    }
+    SPH_HD SPH_INLINE void scan(CellIndex begin, CellIndex end, const Vec3& shift)
+    {
+        // The loop works on local copies, which the visitor's stores cannot
+        // alias: they stay in registers instead of being reloaded for every
+        // candidate.
         const real *__restrict__ x = px, *__restrict__ y = py, *__restrict__ z = pz;
         const real x0 = xi, y0 = yi, z0 = zi, sx = shift.x, sy = shift.y, sz = shift.z, r2cut = r2max;
-        const CellIndex self = CellIndex(i), end = cellStart[lastCell + 1];
-        for (CellIndex j = cellStart[firstCell]; j < end; ++j)
+        const CellIndex self = CellIndex(i);
+        for (CellIndex j = begin; j < end; ++j)
         {
             const real dx = x0 - (x[j] + sx), dy = y0 - (y[j] + sy), dz = z0 - (z[j] + sz);
             const real r2 = dx * dx + dy * dy + dz * dz;
@@ -168,9 +186,29 @@ template <class Visitor>
 SPH_HD SPH_INLINE void forEachNeighbour(const GridView& g, const real* px, const real* py, const real* pz,
                                         std::size_t i, real radius, Visitor& visit)
 {
-    gridDetail::NeighbourRow<Visitor> row{px, py, pz, i, px[i], py[i], pz[i], radius * radius, g.cellStart, visit};
+    gridDetail::NeighbourRow<Visitor, false> row{px, py, pz, i, px[i], py[i], pz[i], radius * radius, g, visit};
     forEachCellRowAround(g, px[i], py[i], pz[i], row);
 }
+
+// The same for the neighbours of the leading kind only (NeighbourGrid::build)
+template <class Visitor>
+SPH_HD SPH_INLINE void forEachLeadingNeighbour(const GridView& g, const real* px, const real* py, const real* pz,
+                                               std::size_t i, real radius, Visitor& visit)
+{
+    gridDetail::NeighbourRow<Visitor, true> row{px, py, pz, i, px[i], py[i], pz[i], radius * radius, g, visit};
+    forEachCellRowAround(g, px[i], py[i], pz[i], row);
+}
+
+// marks[c] = 1 if cell c holds a particle of the leading kind
+struct MarkLeadingCells
+{
+    GridView grid;
+    std::uint8_t* marks;
+    SPH_HD void operator()(std::size_t c) const
+    {
+        marks[c] = grid.cellStart[c + 1] > grid.cellStart[c];
+    }
+};
 
 // to[c] = 1 if a cell within the grid's reach of cell c along axis k
 // (wrapped on a periodic axis, clipped at the window's faces on a bounded
@@ -241,31 +279,32 @@ struct ComputeCellKeys
 {
     GridView g;
     const real *x, *y, *z;
+    const std::int8_t* kind;  // nullptr: every particle is of the leading kind
+    std::int8_t leadingKind;
     CellIndex* keys;
     CellIndex* order;
     SPH_HD void operator()(std::size_t i) const
     {
-        keys[i] = g.cellOf(x[i], y[i], z[i]);
+        keys[i] = g.cellOf(x[i], y[i], z[i]) + (kind && kind[i] != leadingKind ? g.cells : CellIndex(0));
         order[i] = CellIndex(i);
     }
 };
 
-// cellStart[c] = the first sorted particle whose cell is >= c (binary
-// search in the sorted keys; c = cellCount gives n)
+// cellStart[k] = the first sorted particle whose key is >= k, for k = 0 ..
+// lastKey (lastKey + 1 entries): particle k writes the keys from just past
+// its predecessor's to its own (k = n: those past the last particle's), so
+// every key is written once
 struct FindCellStarts
 {
     const CellIndex* keys;
     std::size_t n;
+    CellIndex lastKey;
     CellIndex* cellStart;
-    SPH_HD void operator()(std::size_t c) const
+    SPH_HD void operator()(std::size_t k) const
     {
-        std::size_t lo = 0, hi = n;
-        while (lo < hi)
-        {
-            const std::size_t mid = lo + (hi - lo) / 2;
-            if (keys[mid] < CellIndex(c)) lo = mid + 1; else hi = mid;
-        }
-        cellStart[c] = CellIndex(lo);
+        const CellIndex from = k == 0 ? CellIndex(0) : keys[k - 1] + 1;
+        const CellIndex to = k == n ? lastKey : keys[k];
+        for (CellIndex key = from; key <= to; ++key) cellStart[key] = CellIndex(k);
     }
 };
 }
@@ -317,7 +356,7 @@ public:
             }
             total *= a.period > 0 ? a.n : lattice_[k];
         }
-        if (total > 4.0e9)
+        if (total > 2.0e9)  // two sort keys a cell (leading, other) in 32 bits
             throw FatalError("Bad neighbour grid", "the domain holds " + std::to_string(total) +
                              " neighbour-grid cells; make the domain smaller or use fewer cellsPerSupport");
         view_.reach = reach;
@@ -325,19 +364,25 @@ public:
 
     static constexpr int maxReach = 3;
 
-    // Sorts particles by cell. On return order[k] is the old index of the
-    // particle that goes to position k; the caller gathers every field with it.
-    // Keys stay sorted so the ranges are valid once the fields are gathered.
-    const CellIndex* build(const real* x, const real* y, const real* z, std::size_t n)
+    // Sorts particles by cell, those with kind[i] == leadingKind before all
+    // others (all of them leading without kinds). On return
+    // order[k] is the old index of the particle that goes to position k; the
+    // caller gathers every field with it. Keys stay sorted so the ranges are
+    // valid once the fields are gathered.
+    const CellIndex* build(const real* x, const real* y, const real* z, std::size_t n,
+                           const std::int8_t* kind = nullptr, std::int8_t leadingKind = 0)
     {
         fitWindow(x, y, z, n);
         keys_.resize(n);
         order_.resize(n);
-        Exec::forEach(n, gridDetail::ComputeCellKeys{view_, x, y, z, keys_.data(), order_.data()});
+        Exec::forEach(n, gridDetail::ComputeCellKeys{view_, x, y, z, kind, leadingKind, keys_.data(), order_.data()});
         Exec::sortByKey(keys_.data(), order_.data(), n);
-        Exec::forEach(cellCount_ + 1, gridDetail::FindCellStarts{keys_.data(), n, cellStart_.data()});
+        Exec::forEach(n + 1, gridDetail::FindCellStarts{keys_.data(), n, CellIndex(2 * cellCount_), cellStart_.data()});
         return order_.data();
     }
+
+    // marks[c] = 1 if cell c holds a particle of the leading kind (cellCount() entries)
+    void markLeadingCells(std::uint8_t* marks) const { Exec::forEach(cellCount_, MarkLeadingCells{view_, marks}); }
 
     // spread[c] = 1 if a cell within reach of cell c (the block that
     // forEachCellRowAround visits) has marks = 1; all three of cellCount()
@@ -392,7 +437,8 @@ private:
             }
             cellCount_ *= std::size_t(a.n);
         }
-        cellStart_.growTo(cellCount_ + 1);
+        view_.cells = CellIndex(cellCount_);
+        cellStart_.growTo(2 * cellCount_ + 1);
         view_.cellStart = cellStart_.data();
     }
 

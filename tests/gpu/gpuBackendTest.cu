@@ -48,6 +48,22 @@ TEST(Gpu, PeriodicNeighbourSearchMatchesBruteForce)
     }
 }
 
+TEST(Gpu, LeadingNeighbourSearchMatchesBruteForce)
+{
+    // the grid sorted with kind 1 first in each cell; bounded and periodic
+    const double box = 0.3, radius = 0.05;
+    const ParticleFields f = test::randomParticles(2500, box, 17, 3);
+    for (unsigned periodic : {0u, 5u})
+    {
+        const auto brute = test::bruteForce(f, radius, periodic, box, 1);
+        const auto grid = test::gridSearch<CudaExec>(f, box, radius, 2, periodic, 1);
+        std::size_t mismatches = 0;
+        for (std::size_t i = 0; i < brute.count.size(); ++i)
+            if (brute.count[i] != grid.count[i] || brute.idSum[i] != grid.idSum[i]) ++mismatches;
+        EXPECT_EQ(mismatches, 0u) << "periodic mask " << periodic;
+    }
+}
+
 TEST(Gpu, PeriodicFreeFallWrapsLikeTheCpu)
 {
     const auto g = test::runFreeFall(makeCudaEngine, true);

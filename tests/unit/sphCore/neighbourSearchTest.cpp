@@ -87,6 +87,52 @@ TEST(NeighbourSearch, PeriodicAxesSeeEveryImageWithinTheRadius)
         }
 }
 
+// The grid built with kinds sorts kind 1 first within each cell:
+// forEachLeadingNeighbour finds exactly the neighbours of that kind, and
+// forEachNeighbour still all of them (bounded and periodic, 1-3 cells per
+// support). Kind 1 of three, so that a leading kind other than 0 is used.
+TEST(NeighbourSearch, LeadingNeighboursAreThoseOfTheLeadingKind)
+{
+    const double box = 0.3, radius = 0.05;
+    const ParticleFields f = test::randomParticles(2500, box, 17, 3);
+    for (unsigned periodic : {0u, 5u})
+        for (int reach : {1, 2, 3})
+        {
+            SCOPED_TRACE("periodic mask " + std::to_string(periodic) + ", cells per support " + std::to_string(reach));
+            const auto leading = test::bruteForce(f, radius, periodic, box, 1);
+            expectSame(leading, test::gridSearch<HostExec>(f, box, radius, reach, periodic, 1));
+            const auto all = test::bruteForce(f, radius, periodic, box);
+            expectSame(all, test::gridSearch<HostExec>(f, box, radius, reach, periodic));
+            // about a third of the neighbours are leading: the two answers differ
+            const auto sum = [](const test::NeighbourResult& r) {
+                return std::accumulate(r.count.begin(), r.count.end(), std::int64_t(0));
+            };
+            EXPECT_GT(sum(leading), sum(all) / 4);
+            EXPECT_LT(sum(leading), sum(all) / 2);
+        }
+}
+
+// markLeadingCells: a cell is marked exactly when it holds a particle of the
+// leading kind
+TEST(NeighbourSearch, MarkLeadingCellsFindsTheCellsWithTheLeadingKind)
+{
+    const double box = 0.2, radius = 0.02;
+    const ParticleFields f = test::randomParticles(400, box, 19, 4);
+    const real* p = f.get<real>(fieldName::position);
+    const std::int8_t* kind = f.get<std::int8_t>(fieldName::kind);
+    const std::size_t n = f.count();
+    NeighbourGrid<HostExec> grid(Vec3(0, 0, 0), Vec3(real(box), real(box), real(box)), real(radius));
+    grid.build(p, p + n, p + 2 * n, n, kind, std::int8_t(2));  // positions unsorted here: cells from p below
+    std::vector<std::uint8_t> marks(grid.cellCount()), expected(grid.cellCount(), 0);
+    grid.markLeadingCells(marks.data());
+    for (std::size_t i = 0; i < n; ++i)
+        if (kind[i] == 2) expected[grid.view().cellOf(p[i], p[n + i], p[2 * n + i])] = 1;
+    const auto marked = std::accumulate(expected.begin(), expected.end(), std::size_t(0));
+    EXPECT_GT(marked, 20u);
+    EXPECT_LT(marked, grid.cellCount() / 2);
+    EXPECT_EQ(marks, expected);
+}
+
 TEST(NeighbourSearch, AFullyPeriodicLatticeHasNoSurface)
 {
     // 6^3 sites of spacing 1/6 in the unit box, periodic on all axes: every
