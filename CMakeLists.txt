@@ -22,6 +22,16 @@ set(SPH_CPU_ARCH "${SPH_CPU_ARCH_DEFAULT}" CACHE STRING
   "CPU instruction set of the host code, -march=SPH_CPU_ARCH (x86-64-v3, native, ...; empty: the compiler's default)")
 option(SPH_BUILD_TESTS "Build the test suite" ON)
 option(SPH_BUILD_FUZZER "Build the libFuzzer target for the dictionary parser (needs clang)" OFF)
+# C++ compiles through ccache when it is installed: a second build directory
+# of the same sources (bin/testSuite's CUDA variant after the CPU one) gets
+# the objects of every source whose preprocessed text is the same
+option(SPH_USE_CCACHE "Compile C++ through ccache when it is found" ON)
+if(SPH_USE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(SPH_CCACHE_PROGRAM ccache)
+  if(SPH_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER "${SPH_CCACHE_PROGRAM}")
+  endif()
+endif()
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -52,7 +62,8 @@ if(SPH_ENABLE_CUDA)
     set(SPH_HAVE_CUDA ON)
   endif()
 endif()
-message(STATUS "sphFsiFoam: CUDA backend ${SPH_HAVE_CUDA}, precision ${SPH_PRECISION}, CPU -march=${SPH_CPU_ARCH}")
+message(STATUS "sphFsiFoam: CUDA backend ${SPH_HAVE_CUDA}, precision ${SPH_PRECISION}, CPU -march=${SPH_CPU_ARCH}, "
+               "${CMAKE_GENERATOR}, compiler launcher '${CMAKE_CXX_COMPILER_LAUNCHER}'")
 
 if(SPH_PRECISION STREQUAL "double")
   set(SPH_REAL_TYPE double)
