@@ -290,21 +290,24 @@ struct ComputeCellKeys
     }
 };
 
-// cellStart[k] = the first sorted particle whose key is >= k, for k = 0 ..
-// lastKey (lastKey + 1 entries): particle k writes the keys from just past
-// its predecessor's to its own (k = n: those past the last particle's), so
-// every key is written once
+// cellStart[k] = the first sorted particle whose key is >= k (binary
+// search in the sorted keys, one key a thread: the work of a thread is
+// bounded also where many keys in a row are empty, as above the water; k =
+// 2 cellCount gives n)
 struct FindCellStarts
 {
     const CellIndex* keys;
     std::size_t n;
-    CellIndex lastKey;
     CellIndex* cellStart;
     SPH_HD void operator()(std::size_t k) const
     {
-        const CellIndex from = k == 0 ? CellIndex(0) : keys[k - 1] + 1;
-        const CellIndex to = k == n ? lastKey : keys[k];
-        for (CellIndex key = from; key <= to; ++key) cellStart[key] = CellIndex(k);
+        std::size_t lo = 0, hi = n;
+        while (lo < hi)
+        {
+            const std::size_t mid = lo + (hi - lo) / 2;
+            if (keys[mid] < CellIndex(k)) lo = mid + 1; else hi = mid;
+        }
+        cellStart[k] = CellIndex(lo);
     }
 };
 }
@@ -377,7 +380,7 @@ public:
         order_.resize(n);
         Exec::forEach(n, gridDetail::ComputeCellKeys{view_, x, y, z, kind, leadingKind, keys_.data(), order_.data()});
         Exec::sortByKey(keys_.data(), order_.data(), n);
-        Exec::forEach(n + 1, gridDetail::FindCellStarts{keys_.data(), n, CellIndex(2 * cellCount_), cellStart_.data()});
+        Exec::forEach(2 * cellCount_ + 1, gridDetail::FindCellStarts{keys_.data(), n, cellStart_.data()});
         return order_.data();
     }
 
