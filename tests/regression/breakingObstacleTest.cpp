@@ -6,8 +6,9 @@
 // its velocity-gradient pass is 40 % of the step), one thread; then
 // crackSample. Measured (FP32, CPU, 2026-12-21): the first springs break at
 // 0.16 s, when the water has just hit (the paper: damage near the fixed end
-// from about 0.2 s), and by 0.26 s the root crack is 0.0229 m long (0.0194 m
-// with the tutorial's laminar stress; 0.0168 m without the solid-wall
+// from about 0.2 s), and by 0.26 s the root crack is 0.0228 m long (0.0229 m
+// before the water was sorted apart from the walls; 0.0194 m with the
+// tutorial's laminar stress; 0.0168 m without the solid-wall
 // contact), past the obstacle's 0.012 m thickness (the paper: a crack at
 // 0.22 s, broken through by 0.25 s). The bands fail a solid that does
 // not fracture, one that cracks before the water reaches it, and a crack

@@ -8,8 +8,8 @@
 // at this dp), one thread, the tutorial's schemes otherwise. probeHistory's
 // peak of the top upstream corner's horizontal displacement, against the
 // references' 0.041-0.049 m at 0.235 s. Measured (FP32, CPU, 2026-12-21):
-// 0.0745 m at 0.250 s (0.0729 m at 0.250 s with the tutorial's laminar
-// stress) since the obstacle's springs join across the periodic faces (an
+// 0.0741 m at 0.250 s (0.0745 m before the water was sorted apart from the
+// walls, 0.0729 m with the tutorial's laminar stress) since the obstacle's springs join across the periodic faces (an
 // obstacle infinite across the slice); 0.0682 m at 0.225 s (3 313 steps)
 // before, with free faces there. The same slice between no-slip side
 // walls (the CI variant until then, 1.9 times the cost per step) gave
