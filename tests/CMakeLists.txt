@@ -31,10 +31,26 @@ function(sph_add_gtest name)
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# sph_add_python_tests(<prefix> <script> LABELS <label> TIMEOUT <s> GROUPS <class>...)
+# One CTest test <prefix>.<class> per unittest class of a Python test script,
+# run with this build's executables (SPH_BUILD_DIR) on one thread.
+find_program(SPH_PYTHON3 python3 REQUIRED)
+function(sph_add_python_tests prefix script)
+  cmake_parse_arguments(T "" "LABELS;TIMEOUT" "GROUPS" ${ARGN})
+  foreach(group ${T_GROUPS})
+    add_test(NAME ${prefix}.${group}
+      COMMAND ${SPH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/${script} -v ${group}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(${prefix}.${group} PROPERTIES
+      LABELS ${T_LABELS} TIMEOUT ${T_TIMEOUT}
+      ENVIRONMENT "SPH_BUILD_DIR=${PROJECT_BINARY_DIR};OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+  endforeach()
+endfunction()
+
 foreach(dir
     unit/sphCore unit/dictionary unit/caseIO unit/particleGeneration
     unit/fluid unit/solid unit/solver unit/sampling
-    regression tutorials applications study stability paraview gpu fuzz)
+    regression tutorials applications study deviceScripts stability paraview gpu fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
