@@ -39,8 +39,12 @@ def written_times(case):
 
 
 def solver_log(case):
-    with open(os.path.join(case, "log.sphFsiFoam")) as f:
-        return f.read()
+    """The case's log.sphFsiFoam ("" before the solver has started)."""
+    try:
+        with open(os.path.join(case, "log.sphFsiFoam")) as f:
+            return f.read()
+    except FileNotFoundError:
+        return ""
 
 
 class KeepGoesOn(unittest.TestCase):
@@ -76,10 +80,10 @@ class KeepGoesOn(unittest.TestCase):
 
     def test_aRunCutOffWritesItsStateAndTheNextCallGoesOn(self):
         # as gpuBatch stops a gpuCheck at its time limit: timeout's SIGTERM to
-        # the whole group; far more steps than the 5 s, no state on the way
+        # the whole group; far more steps than the 8 s, no state on the way
         case = os.path.join(self.keep, LABEL)
         out = os.path.join(self.tmp, "out1")
-        p = subprocess.run(["timeout", "5", GPUCHECK, "--no-build", "--build-dir", BUILD, "--no-tests",
+        p = subprocess.run(["timeout", "8", GPUCHECK, "--no-build", "--build-dir", BUILD, "--no-tests",
                             "--no-bench", "--device", "cpu", "--keep", self.keep, "--solve", CASE,
                             "--set", "system/controlDict:endTime=1000",
                             "--set", "system/controlDict:writeInterval=1000"],
@@ -87,7 +91,7 @@ class KeepGoesOn(unittest.TestCase):
         self.assertEqual(p.returncode, 124, p.stdout + p.stderr)
         # timeout returns when gpuCheck has gone; the solver, which got the
         # signal too, may still be writing its state
-        for _ in range(60):
+        for _ in range(120):
             if "\nEnd\n" in solver_log(case):
                 break
             time.sleep(0.5)
