@@ -1,7 +1,7 @@
 // Per-particle fracture update after each step, launched over the solid
 // particles of fracturing materials: particle i evaluates the strain of each
 // of its springs (springStrain.H) from reference positions X and displacements
-// u, breaks those at or above the failure strain (springFailure.H) in its own
+// u (or, with strainTensor, from the two particles' strain tensors), breaks those at or above the failure strain (springFailure.H) in its own
 // broken-spring mask and writes its damage D_i (final unless fragments
 // detach, below). A spring whose partner left
 // the domain counts as broken. Both ends of a spring compute the same strain
@@ -40,8 +40,22 @@ struct BreakSprings
     real* damageOut;          // D_i
     SpringFailure failure;
     MinimumImage image{};     // springs across a periodic face (sphCore/minimumImage.H)
+    // nullptr: the spring's elongation from X and u (springStrain); else the
+    // particles' strain tensors (6 components, xx yy zz xy yz xz) and the
+    // spring's strain is their mean normal strain (meanNormalStrain)
+    const real* strainTensor = nullptr;
 
     SPH_HD Vec3 at(const real* f, std::size_t i) const { return Vec3(f[i], f[n + i], f[2 * n + i]); }
+    SPH_HD SymMat3 tensorAt(std::size_t i) const
+    {
+        const real* e = strainTensor;
+        return SymMat3(e[i], e[n + i], e[2 * n + i], e[3 * n + i], e[4 * n + i], e[5 * n + i]);
+    }
+    SPH_HD real strainOf(std::size_t i, std::size_t j, const Vec3& Xij, const Vec3& ui) const
+    {
+        if (strainTensor) return meanNormalStrain(tensorAt(i), tensorAt(j), Xij);
+        return springStrain(Xij, ui - at(displacement, j), norm(Xij));
+    }
 
     SPH_HD void operator()(std::size_t i) const
     {
@@ -51,7 +65,7 @@ struct BreakSprings
             const std::uint32_t bit = 1u << k;
             if (mask & bit) return;
             const Vec3 Xij = image(Xi - at(reference, j));
-            const bool broken = !present || failure(1, springStrain(Xij, ui - at(displacement, j), norm(Xij))) == 0;
+            const bool broken = !present || failure(1, strainOf(i, j, Xij, ui)) == 0;
             if (broken) mask |= bit;
         });
         brokenMask[i] = std::int32_t(mask);

@@ -15,6 +15,7 @@
 // both stored directions of a spring get the same strain, bit for bit.
 #pragma once
 #include "sphCore/hostDevice.H"
+#include "sphCore/mat3.H"
 #include "sphCore/vec3.H"
 #include <cmath>
 
@@ -26,5 +27,20 @@ SPH_HD SPH_INLINE T springStrain(const Vec3T<T>& Xij, const Vec3T<T>& uij, T r0)
 {
     const T stretch = (T(2) * dot(Xij, uij) + dot(uij, uij)) / (norm(Xij + uij) + norm(Xij));
     return stretch / r0;
+}
+
+// The other strain of a spring (solid { springStrain { type particleStrain; } }):
+// the paper's springs fail "upon reaching critical stress or strain" (section
+// 3.3) without saying whose strain. Here it is the normal strain along the
+// spring's reference direction of the mean of its two particles' strain
+// tensors (the epsilon that Algorithm 1 integrates from the corrected velocity
+// gradient, eqs. (17)-(20)): n . ((eps_i + eps_j) / 2) . n, n = X_ij / |X_ij|.
+// It is a kernel average over each particle's springs, so it is smoother at a
+// crack tip than the spring's own elongation (springStrain above).
+template <class T>
+SPH_HD SPH_INLINE T meanNormalStrain(const SymMat3T<T>& epsI, const SymMat3T<T>& epsJ, const Vec3T<T>& Xij)
+{
+    const Vec3T<T> n = Xij * (T(1) / norm(Xij));
+    return T(0.5) * (dot(n, epsI * n) + dot(n, epsJ * n));
 }
 }

@@ -221,9 +221,12 @@ public:
             return solidDetail::OnFracturingSolids<decltype(particleUpdate)>{list_.data(), material, table_,
                                                                              particleUpdate};
         };
+        const real* strainTensor = settings_.solid.springStrain == SpringStrainMeasure::particleStrain
+                                       ? f.template get<real>(fieldName::strain)
+                                       : nullptr;
         Exec::forEach(count_, overList(BreakSprings{f.count(), f.template get<real>(fieldName::referencePosition),
                                                     f.template get<real>(fieldName::displacement), network, mask,
-                                                    damage, SpringFailure{0}, image_}));
+                                                    damage, SpringFailure{0}, image_, strainTensor}));
         detachFragments<Exec>(count_, overList, DetachFragments{network, mask, damage},
                               DamageOfMasks{network, damage});
     }

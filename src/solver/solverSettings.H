@@ -39,6 +39,13 @@ enum class SolidMomentumForm
     conservative  // each stress term with its own particle's B: pairwise antisymmetric
 };
 
+// solid { springStrain { type elongation|particleStrain; } } (fracture/springStrain.H)
+enum class SpringStrainMeasure
+{
+    elongation,     // the spring's own stretch from the displacements (the default)
+    particleStrain  // the mean normal strain of its two particles' strain tensors
+};
+
 struct SolidScheme
 {
     double beta1 = 1.5, beta2 = 1.5;  // artificial viscosity between solid particles (paper: rubber gate)
@@ -46,6 +53,7 @@ struct SolidScheme
     double springRadius = 1.8;        // pseudo-spring radius / dp (fracture/pseudoSpringNetwork.H)
     double hourglassAlpha = 0.05;     // hourglass control, not in the paper (solid/hourglassControl.H); 0: off
     SolidMomentumForm momentum = SolidMomentumForm::paper;
+    SpringStrainMeasure springStrain = SpringStrainMeasure::elongation;
     // solid { subCycling { type heldFluidForce; maxSubSteps N; } } (not in the
     // paper; SphEngine::subCycleSolid): with water, the step follows the
     // water's limits and the solid takes sub-steps of its own limit inside each

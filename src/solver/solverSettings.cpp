@@ -76,7 +76,7 @@ void readSolidScheme(const Dictionary& schemes, SolidScheme& s)
     if (!schemes.found("solid")) return;
     const Dictionary& d = schemes.subDict("solid");
     d.checkKeywords({"type", "artificialViscosity", "artificialPressure", "hourglassControl", "springRadius", "momentum",
-                     "subCycling", "wallContact"});
+                     "springStrain", "subCycling", "wallContact"});
     d.getChoice("type", {"pseudoSpring"});
     readCoefficients(d, "artificialViscosity", "monaghan", {{"beta1", &s.beta1, inf}, {"beta2", &s.beta2, inf}});
     readCoefficients(d, "artificialPressure", "monaghan", {{"gamma", &s.gamma, inf}});
@@ -88,6 +88,14 @@ void readSolidScheme(const Dictionary& schemes, SolidScheme& s)
         m.checkKeywords({"type"});
         s.momentum = m.getChoice("type", {"paper", "conservative"}) == "paper" ? SolidMomentumForm::paper
                                                                               : SolidMomentumForm::conservative;
+    }
+    if (d.found("springStrain"))
+    {
+        const Dictionary& m = d.subDict("springStrain");
+        m.checkKeywords({"type"});
+        s.springStrain = m.getChoice("type", {"elongation", "particleStrain"}) == "elongation"
+                             ? SpringStrainMeasure::elongation
+                             : SpringStrainMeasure::particleStrain;
     }
     if (d.found("subCycling"))
     {

@@ -3,6 +3,7 @@
 #include "fracture/breakSprings.H"
 #include "fracture/pseudoSpringNetwork.H"
 #include "fracture/springFailure.H"
+#include "fracture/springStrain.H"
 #include "sphCore/hostExec.H"
 #include <gtest/gtest.h>
 #include <cmath>
@@ -97,6 +98,49 @@ TEST(BreakSprings, PairBreaksTogetherAndStaysBrokenOnCompression)
     }
     EXPECT_FALSE(s.broken(0, 1));  // 0->2
     EXPECT_FALSE(s.broken(2, 0));  // 2->0
+}
+
+// The particle-strain measure (fracture/springStrain.H): the normal strain of
+// the mean tensor along the spring. Under eps_xx = e alone a spring along x
+// sees e, one along y nothing, the diagonal of the xy plane e / 2; a shear
+// eps_xy = g gives the diagonal g and the axes nothing.
+TEST(SpringStrain, MeanNormalStrainOfTheParticlesTensors)
+{
+    const real e = real(1e-3), g = real(4e-4), tol = real(1e-9);
+    const SymMat3 uniaxial(e, 0, 0, 0, 0, 0), shear(0, 0, 0, g, 0, 0), none(0, 0, 0, 0, 0, 0);
+    EXPECT_NEAR(meanNormalStrain(uniaxial, uniaxial, Vec3(real(2e-4), 0, 0)), e, tol);
+    EXPECT_NEAR(meanNormalStrain(uniaxial, uniaxial, Vec3(0, real(-2e-4), 0)), 0, tol);
+    EXPECT_NEAR(meanNormalStrain(uniaxial, uniaxial, Vec3(real(1e-4), real(1e-4), 0)), e / 2, tol);
+    EXPECT_NEAR(meanNormalStrain(uniaxial, none, Vec3(real(2e-4), 0, 0)), e / 2, tol);  // the mean of the two
+    EXPECT_NEAR(meanNormalStrain(shear, shear, Vec3(real(1e-4), real(1e-4), 0)), g, tol);
+    EXPECT_NEAR(meanNormalStrain(shear, shear, Vec3(0, 0, real(2e-4))), 0, tol);
+}
+
+// With strainTensor the pair breaks on the tensors, not on the displacements:
+// both ends in the same update once the mean normal strain reaches eps_f,
+// while u says the spring is unstretched; the spring across the load stays.
+TEST(BreakSprings, ParticleStrainBreaksOnTheTensorsAlongTheSpring)
+{
+    const double dp = 2e-4;
+    const std::size_t n = 3;
+    std::vector<real> X = {0, real(dp), 0, 0, 0, real(dp), 0, 0, 0};  // 1 along x of 0, 2 along y
+    SlotNetwork s(buildPseudoSpringNetwork(n, X.data(), X.data() + n, X.data() + 2 * n, nullptr, 1.1 * dp));
+    ASSERT_EQ(s.net.partner, (std::vector<std::int32_t>{1, 2, 0, 0}));
+    std::vector<real> u(3 * n, 0), D(n, -1), strain(6 * n, 0);
+    const real epsF = real(5.09e-4);
+    const BreakSprings update{n, X.data(), u.data(), s.view(), s.mask.data(), D.data(), SpringFailure{epsF},
+                              MinimumImage{}, strain.data()};
+    for (std::size_t i = 0; i < n; ++i) strain[i] = std::nextafter(epsF, real(0));  // eps_xx just below
+    for (std::size_t i = 0; i < n; ++i) update(i);
+    EXPECT_FALSE(s.broken(0, 0));
+    for (std::size_t i = 0; i < n; ++i) strain[i] = epsF;  // at the threshold
+    for (std::size_t i = 0; i < n; ++i) update(i);
+    EXPECT_TRUE(s.broken(0, 0));   // 0->1, along x
+    EXPECT_TRUE(s.broken(1, 0));   // 1->0
+    EXPECT_FALSE(s.broken(0, 1));  // 0->2, along y: no normal strain
+    EXPECT_FALSE(s.broken(2, 0));
+    EXPECT_EQ(D[0], real(0.5));
+    EXPECT_EQ(D[1], real(1));
 }
 
 // A spring whose partner left the domain (indexOfSlot -1) counts as broken.

@@ -1,4 +1,5 @@
-// readSolverSettings: the solid scheme's momentum form, sub-cycling and wall contact of system/sphSchemes.
+// readSolverSettings: the solid scheme's momentum form, spring strain, sub-cycling and wall contact of
+// system/sphSchemes.
 #include "../caseIO/scratchDirectory.H"
 #include "solver/solverSettings.H"
 #include "sphCore/fatalError.H"
@@ -86,6 +87,21 @@ TEST(SolverSettings, solidMomentumFormIsThePapersByDefaultAndSelectable)
         EXPECT_NE(what.find("paper"), std::string::npos) << what;
         EXPECT_NE(what.find("sphSchemes"), std::string::npos) << what;    // and the file
     }
+}
+
+TEST(SolverSettings, springStrainIsTheElongationByDefaultAndSelectable)
+{
+    ScratchDirectory dir("settingsSpringStrain");
+    writeCase(dir, "hOverDp 1.3;\n");
+    EXPECT_EQ(readSolverSettings(dir.str()).solid.springStrain, SpringStrainMeasure::elongation);
+    writeCase(dir, "solid { type pseudoSpring; springStrain { type particleStrain; } }\n");
+    EXPECT_EQ(readSolverSettings(dir.str()).solid.springStrain, SpringStrainMeasure::particleStrain);
+    // an unknown type names the file and lists the valid ones
+    writeCase(dir, "solid { type pseudoSpring; springStrain { type principal; } }\n");
+    const std::string what = errorOf(dir);
+    EXPECT_NE(what.find("elongation"), std::string::npos) << what;
+    EXPECT_NE(what.find("particleStrain"), std::string::npos) << what;
+    EXPECT_NE(what.find("sphSchemes"), std::string::npos) << what;
 }
 
 TEST(SolverSettings, solidWallContactIsOffByDefaultAndSelectable)
