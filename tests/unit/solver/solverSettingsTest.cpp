@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 
 using namespace sph;
 using namespace sph::test;
@@ -41,6 +42,16 @@ std::string errorOf(const ScratchDirectory& dir)
     }
     return "";
 }
+
+// the case's sphSchemes names an unknown type: the error names the file and lists the valid choices
+void expectUnknownTypeListsChoices(const ScratchDirectory& dir, const std::string& schemes,
+                                   std::initializer_list<const char*> choices)
+{
+    writeCase(dir, schemes);
+    const std::string what = errorOf(dir);
+    for (const char* c : choices) EXPECT_NE(what.find(c), std::string::npos) << what;
+    EXPECT_NE(what.find("sphSchemes"), std::string::npos) << what;
+}
 }
 
 TEST(SolverSettings, solidSubCyclingIsOffByDefaultAndNeedsWater)
@@ -67,41 +78,23 @@ TEST(SolverSettings, solidSubCyclingIsOffByDefaultAndNeedsWater)
     EXPECT_NE(what.find("needs a fluid material"), std::string::npos) << what;
 }
 
-TEST(SolverSettings, solidMomentumFormIsThePapersByDefaultAndSelectable)
+// the momentum form (paper: eq. (22) as printed) and the spring strain
+// (elongation) by default, each selectable, an unknown one an error
+TEST(SolverSettings, solidMomentumFormAndSpringStrainHaveDefaultsAndAreSelectable)
 {
-    ScratchDirectory dir("settingsMomentum");
+    ScratchDirectory dir("settingsSolidChoices");
     writeCase(dir, "hOverDp 1.3;\n");
-    EXPECT_EQ(readSolverSettings(dir.str()).solid.momentum, SolidMomentumForm::paper);
-    writeCase(dir, "solid { type pseudoSpring; momentum { type conservative; } }\n");
-    EXPECT_EQ(readSolverSettings(dir.str()).solid.momentum, SolidMomentumForm::conservative);
-    writeCase(dir, "solid { type pseudoSpring; momentum { type conserving; } }\n");
-    try
-    {
-        readSolverSettings(dir.str());
-        FAIL() << "an unknown momentum form must be an error";
-    }
-    catch (const FatalError& e)
-    {
-        const std::string what = e.what();
-        EXPECT_NE(what.find("conservative"), std::string::npos) << what;  // the valid choices are listed
-        EXPECT_NE(what.find("paper"), std::string::npos) << what;
-        EXPECT_NE(what.find("sphSchemes"), std::string::npos) << what;    // and the file
-    }
-}
-
-TEST(SolverSettings, springStrainIsTheElongationByDefaultAndSelectable)
-{
-    ScratchDirectory dir("settingsSpringStrain");
-    writeCase(dir, "hOverDp 1.3;\n");
-    EXPECT_EQ(readSolverSettings(dir.str()).solid.springStrain, SpringStrainMeasure::elongation);
-    writeCase(dir, "solid { type pseudoSpring; springStrain { type particleStrain; } }\n");
-    EXPECT_EQ(readSolverSettings(dir.str()).solid.springStrain, SpringStrainMeasure::particleStrain);
-    // an unknown type names the file and lists the valid ones
-    writeCase(dir, "solid { type pseudoSpring; springStrain { type principal; } }\n");
-    const std::string what = errorOf(dir);
-    EXPECT_NE(what.find("elongation"), std::string::npos) << what;
-    EXPECT_NE(what.find("particleStrain"), std::string::npos) << what;
-    EXPECT_NE(what.find("sphSchemes"), std::string::npos) << what;
+    const SolidScheme defaults = readSolverSettings(dir.str()).solid;
+    EXPECT_EQ(defaults.momentum, SolidMomentumForm::paper);
+    EXPECT_EQ(defaults.springStrain, SpringStrainMeasure::elongation);
+    writeCase(dir, "solid { type pseudoSpring; momentum { type conservative; } springStrain { type particleStrain; } }\n");
+    const SolidScheme chosen = readSolverSettings(dir.str()).solid;
+    EXPECT_EQ(chosen.momentum, SolidMomentumForm::conservative);
+    EXPECT_EQ(chosen.springStrain, SpringStrainMeasure::particleStrain);
+    expectUnknownTypeListsChoices(dir, "solid { type pseudoSpring; momentum { type conserving; } }\n",
+                                  {"conservative", "paper"});
+    expectUnknownTypeListsChoices(dir, "solid { type pseudoSpring; springStrain { type principal; } }\n",
+                                  {"elongation", "particleStrain"});
 }
 
 TEST(SolverSettings, solidWallContactIsOffByDefaultAndSelectable)
@@ -111,9 +104,6 @@ TEST(SolverSettings, solidWallContactIsOffByDefaultAndSelectable)
     EXPECT_FALSE(readSolverSettings(dir.str()).solid.wallContact);
     writeCase(dir, "solid { type pseudoSpring; wallContact { type noPenetration; } }\n");
     EXPECT_TRUE(readSolverSettings(dir.str()).solid.wallContact);
-    writeCase(dir, "solid { type pseudoSpring; wallContact { type stick; } }\n");
-    const std::string what = errorOf(dir);
-    EXPECT_NE(what.find("noPenetration"), std::string::npos) << what;
-    EXPECT_NE(what.find("none"), std::string::npos) << what;
-    EXPECT_NE(what.find("sphSchemes"), std::string::npos) << what;
+    expectUnknownTypeListsChoices(dir, "solid { type pseudoSpring; wallContact { type stick; } }\n",
+                                  {"noPenetration", "none"});
 }
