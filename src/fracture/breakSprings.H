@@ -1,7 +1,8 @@
 // Per-particle fracture update after each step, launched over the solid
 // particles of fracturing materials: particle i evaluates the strain of each
 // of its springs (springStrain.H) from reference positions X and displacements
-// u (or, with strainTensor, from the two particles' strain tensors), breaks those at or above the failure strain (springFailure.H) in its own
+// u (or, with strainTensor, from the two particles' strain tensors), breaks
+// those at or above the failure strain (springFailure.H) in its own
 // broken-spring mask and writes its damage D_i (final unless fragments
 // detach, below). A spring whose partner left
 // the domain counts as broken. Both ends of a spring compute the same strain
