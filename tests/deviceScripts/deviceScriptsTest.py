@@ -149,6 +149,29 @@ class BatchPacking(unittest.TestCase):
         self.assertIn("work/1/summary.txt", names)
         self.assertIn("work/1/solve/" + LABEL + "/log.sphFsiFoam", names)
 
+    def test_aStudyComesBackWithItsTablesAndLogsButNoStates(self):
+        study = os.path.join(self.tmp, "studyDict")
+        with open(study, "w") as f:
+            f.write('FoamFile { format ascii; class dictionary; object studyDict; }\n'
+                    'runs { short { "system/controlDict/endTime" 0.002; } }\n')
+        out = os.path.join(self.tmp, "out")
+        os.makedirs(out)
+        p = subprocess.run([GPUBATCH, "--build-dir", BUILD, "100", "study %s %s -device cpu" % (CASE, study)],
+                           capture_output=True, text=True, env=dict(os.environ, OUT=out))
+        self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
+        self.assertIn("=== [1] sphStudy " + CASE, p.stdout)
+        self.assertIn("=== [1] exit code 0", p.stdout)
+        with tarfile.open(os.path.join(out, "results.tgz")) as t:
+            names = t.getnames()
+            rows = t.extractfile("work/1/study.csv").read().decode()
+        self.assertIn("work/1/study.md", names)
+        self.assertIn("work/1/short/log.sphFsiFoam", names)
+        self.assertIn("work/1/short/postProcessing/front/front.metric", names)
+        self.assertFalse([n for n in names if n.endswith(".h5")], names)
+        self.assertRegex(rows, r"\nshort,ok,,[^,]*,cpu,")
+        # the scratch folder is gone
+        self.assertFalse([n for n in os.listdir("/tmp") if n.startswith("gpuBatchStudy.")])
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -10,9 +10,11 @@ import importlib.machinery
 import importlib.util
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -215,6 +217,29 @@ class StudyRuns(Scratch):
         self.assertEqual(row["particles"], "")  # no solver log: nothing to read
         with open(os.path.join(output, "study.md")) as f:
             self.assertIn("No metric column: no trade-off.", f.read())
+
+    def test_aStudyStoppedPartWayKeepsTheRunsItFinished(self):
+        # as a device call's time limit stops it: the first run ends at once,
+        # the second hangs until sphStudy is killed; study.csv holds the first
+        path = self.study_dict('runs { a { "system/controlDict/endTime" 0.002; } '
+                               'b { "system/controlDict/endTime" 0.004; } }\n'
+                               'command "[ $(basename $PWD) = b ] && sleep 60; true";')
+        output = os.path.join(self.dir, "out")
+        p = subprocess.Popen([sys.executable, SCRIPT, CASE, path, "-output", output],
+                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                             env=dict(os.environ, SPH_BUILD_DIR=BUILD), start_new_session=True)
+        csv_path = os.path.join(output, "study.csv")
+        try:
+            for _ in range(200):
+                if os.path.isfile(csv_path):
+                    break
+                time.sleep(0.1)
+        finally:
+            os.killpg(p.pid, signal.SIGKILL)
+            p.wait()
+        with open(csv_path) as f:
+            rows = list(csv.DictReader(f))
+        self.assertEqual([(r["run"], r["status"]) for r in rows], [("a", "ok")])
 
     def test_aVariableThatRemoveDropsIsSetWhereItIsDefined(self):
         # a geometry parameter (as the tutorials' W): the entries that use it follow
