@@ -156,6 +156,7 @@ class BatchPacking(unittest.TestCase):
                     'runs { short { "system/controlDict/endTime" 0.002; } }\n')
         out = os.path.join(self.tmp, "out")
         os.makedirs(out)
+        scratch_before = {n for n in os.listdir("/tmp") if n.startswith("gpuBatchStudy.")}
         p = subprocess.run([GPUBATCH, "--build-dir", BUILD, "100", "study %s %s -device cpu" % (CASE, study)],
                            capture_output=True, text=True, env=dict(os.environ, OUT=out))
         self.assertEqual(p.returncode, 0, p.stdout + p.stderr)
@@ -170,7 +171,18 @@ class BatchPacking(unittest.TestCase):
         self.assertFalse([n for n in names if n.endswith(".h5")], names)
         self.assertRegex(rows, r"\nshort,ok,,[^,]*,cpu,")
         # the scratch folder is gone
-        self.assertFalse([n for n in os.listdir("/tmp") if n.startswith("gpuBatchStudy.")])
+        self.assertEqual({n for n in os.listdir("/tmp") if n.startswith("gpuBatchStudy.")}, scratch_before)
+
+    def test_aStudyWithoutItsDictionaryIsRefusedAndTheNextArgumentStillRuns(self):
+        out = os.path.join(self.tmp, "out")
+        os.makedirs(out)
+        p = subprocess.run([GPUBATCH, "--build-dir", BUILD, "100", "study " + CASE,
+                            "--no-tests --no-bench --device cpu --keep .device-work --solve " + CASE],
+                           capture_output=True, text=True, env=dict(os.environ, OUT=out), timeout=200)
+        self.assertEqual(p.returncode, 1, p.stdout + p.stderr)
+        self.assertIn("=== [1] not started: 'study %s' needs a case and a study dictionary" % CASE, p.stdout)
+        self.assertIn("=== [2] exit code", p.stdout)
+        self.assertTrue(os.path.isfile(os.path.join(out, "results.tgz")))
 
 
 if __name__ == "__main__":
