@@ -13,6 +13,11 @@
 // 0.22 s, broken through by 0.25 s). The bands fail a solid that does
 // not fracture, one that cracks before the water reaches it, and a crack
 // that stops short of the thickness or shatters the obstacle.
+// The tutorial breaks its springs on the particles' strain (springStrain
+// particleStrain, since 2026-12-22); this copy keeps the spring's own
+// elongation: at 3 particles across the obstacle the particles' strain stays
+// below 0.09 through 0.36 s (no spring broke; CPU, one thread, 2026-12-22),
+// so the copy would not test fracture at all.
 #include "regressionCase.H"
 #include <gtest/gtest.h>
 #include <cstdio>
@@ -29,6 +34,7 @@ TEST(BreakingObstacle, CoarseObstacleCracksAtItsRootAfterTheImpact)
                                           {"system/blockParticlesDict", "W", "0.016"},
                                           {"system/crackSampleDict", "crack/origin", "(0.286 0.008 0)"},
                                           {"system/sphSchemes", "viscosity/type", "none"},
+                                          {"system/sphSchemes", "solid/springStrain/type", "elongation"},
                                           {"system/controlDict", "maxCo", "0.5"},
                                           {"system/controlDict", "endTime", "0.26"}},
                                          {SPH_CRACKSAMPLE_EXE});

@@ -3,7 +3,7 @@
 output on fixed inputs, and studies of cases/damBreakTiny run with the
 executables of $SPH_BUILD_DIR/bin (set by tests/study/CMakeLists.txt).
 
-    python3 studyTest.py [-v] [ParetoFront|DictionaryText|StudyRuns|BadStudies]
+    python3 studyTest.py [-v] [ParetoFront|DictionaryText|StudyRuns|BadStudies|ShippedStudies]
 """
 import csv
 import importlib.machinery
@@ -310,6 +310,27 @@ class BadStudies(Scratch):
         self.assertEqual(rc, 0)
         self.assertTrue(out.startswith("sphStudy: runs a case over a sweep of settings"))
         self.assertIn("Usage: sphStudy <case-dir> <study-dict> [options]", out)
+
+
+class ShippedStudies(Scratch):
+    def test_everyTutorialStudyDictionaryNamesEntriesOfItsCase(self):
+        """Each tutorial's study dictionaries (system/*studyDict, *StudyDict)
+        pass -list against their tutorial: every setting names an entry the
+        case has, so a GPU call is never spent on a study that stops at a typo."""
+        tutorials = os.path.join(SOURCE, "tutorials")
+        found = 0
+        for case in sorted(os.listdir(tutorials)):
+            system = os.path.join(tutorials, case, "system")
+            for name in sorted(os.listdir(system)) if os.path.isdir(system) else []:
+                if not name.lower().endswith("studydict"):
+                    continue
+                found += 1
+                with self.subTest(study=case + "/" + name):
+                    rc, out, err = run_study(os.path.join(tutorials, case), os.path.join(system, name),
+                                             "-list", "-output", os.path.join(self.dir, case + name))
+                    self.assertEqual(rc, 0, err)
+                    self.assertGreater(len(out.splitlines()), 0)
+        self.assertGreaterEqual(found, 8)
 
 
 if __name__ == "__main__":
