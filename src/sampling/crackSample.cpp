@@ -192,6 +192,14 @@ std::string summaryText(const CrackSampleReport& r)
         s += "detachmentTime       " + (d ? number(d->time) : std::string("none")) + "\n";
         s += "detachmentBody       " + (d ? d->body.name : std::string("none")) + "\n";
         s += "detachmentFragments  " + (d ? sizesText(d->body.sizes) : std::string("none")) + "\n";
+        if (r.fragmentSettings.detachmentReference > 0)
+        {
+            // signed (time - reference); none without a detachment
+            std::optional<double> error;
+            if (d) error = d->time - r.fragmentSettings.detachmentReference;
+            s += "detachmentReference  " + number(r.fragmentSettings.detachmentReference) + "\n";
+            s += "detachmentError      " + optionalText(error) + "\n";
+        }
         for (auto row = r.rows.rbegin(); row != r.rows.rend(); ++row)
             if (row->fragments)
             {

@@ -22,6 +22,8 @@
 //   {
 //       minParticles 2;   // particles of a fragment (>= 1; default 2)
 //       body plate;       // a solid body (default: every solid body of the case)
+//       detachmentReference 0.185;  // [s] optional: the summary's detachmentError,
+//                         // detachmentTime - reference (none without a detachment)
 //   }
 // The spring radius is solid { springRadius ..; } of <case>/system/sphSchemes
 // (its #includeEtc defaults included), 1.8 (defaultSpringRadiusFactor) where
@@ -43,6 +45,7 @@ struct FragmentSettings
 {
     long minParticles = 2;
     std::string bodyName;  // "": every solid body
+    double detachmentReference = 0;  // [s] a reference detachment time for detachmentError; 0 = none
     Dictionary dict;       // the fragments sub-dictionary (empty without one), for located errors
 };
 
@@ -51,7 +54,7 @@ struct FragmentSettings
 // twice (source: what the network was built from, for the message).
 std::vector<std::int64_t> particleOfSlot(const SampledState& state, std::size_t slots, const std::string& source);
 
-// Keywords checked; minParticles must be >= 1.
+// Keywords checked; minParticles must be >= 1, detachmentReference > 0.
 FragmentSettings readFragmentSettings(const Dictionary& fragments);
 
 struct BodyFragments

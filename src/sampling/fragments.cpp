@@ -68,11 +68,12 @@ std::vector<std::int64_t> particleOfSlot(const SampledState& state, std::size_t 
 
 FragmentSettings readFragmentSettings(const Dictionary& d)
 {
-    d.checkKeywords({"minParticles", "body"});
+    d.checkKeywords({"minParticles", "body", "detachmentReference"});
     FragmentSettings s;
     s.minParticles = d.getIntOr("minParticles", s.minParticles);
     if (s.minParticles < 1) d.fail("minParticles", "minParticles (particles of a fragment) must be >= 1");
     s.bodyName = d.getWordOr("body", "");
+    if (d.found("detachmentReference")) s.detachmentReference = d.getPositive("detachmentReference", &dimTime);
     s.dict = d;
     return s;
 }

@@ -229,6 +229,31 @@ TEST(Fragments, intactPlateIsOneFragmentAndDetachmentIsNone)
     EXPECT_EQ(summaryValue(r.summaryFile, "detachmentFragments"), "none");
 }
 
+// the detachment against a reference time: signed, none without a detachment
+TEST(Fragments, detachmentReferenceGivesTheSignedError)
+{
+    ScratchDirectory dir("fragmentsReference");
+    const Lattice l = springLattice();
+    auto none = [](const Lattice&, std::size_t, std::size_t) { return false; };
+    writeTime(dir, 0.1, fractureState(l, none), syntheticMetadata(0.1));
+    writeTime(dir, 0.2, fractureState(l, crossesCut), syntheticMetadata(0.2));
+    writeFile(dir, "system/crackSampleDict", "fragments { detachmentReference 0.25; }\n");
+    const CrackSampleReport early = run(dir);
+    ASSERT_TRUE(early.detachment.has_value());
+    EXPECT_EQ(summaryValue(early.summaryFile, "detachmentReference"), "0.25");
+    EXPECT_NEAR(std::stod(summaryValue(early.summaryFile, "detachmentError")), -0.05, 1e-12);  // 0.2 - 0.25
+
+    ScratchDirectory intact("fragmentsReferenceIntact");
+    writeTime(intact, 0.1, fractureState(l, none), syntheticMetadata(0.1));
+    writeFile(intact, "system/crackSampleDict", "fragments { detachmentReference 0.25; }\n");
+    EXPECT_EQ(summaryValue(run(intact).summaryFile, "detachmentError"), "none");
+
+    writeFile(intact, "system/crackSampleDict", "fragments { }\n");
+    EXPECT_EQ(summaryValue(run(intact).summaryFile, "detachmentError"), "");  // no reference, no line
+    writeFile(intact, "system/crackSampleDict", "fragments { detachmentReference -0.1; }\n");
+    EXPECT_NE(errorOf([&] { run(intact); }).find("detachmentReference"), std::string::npos);
+}
+
 TEST(Fragments, minParticlesTurnsSmallPiecesIntoDebris)
 {
     ScratchDirectory dir("fragmentsMin");
