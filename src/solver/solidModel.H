@@ -302,13 +302,15 @@ private:
     }
 
     Vec3 gravity() const { return Vec3(real(settings_.gravity.x), real(settings_.gravity.y), real(settings_.gravity.z)); }
-    // the traction zones' load at time t (with its ramp)
+    // the traction zones' load at time t (with its ramp): c t dp^2 per particle,
+    // c of the momentum form (solidPasses::TractionLoad)
     solidPasses::TractionLoad tractionLoad(DeviceFields<Exec>& f, double t)
     {
         const double dp = double(real(settings_.dp));
         const double ramp = settings_.tractionRampTime > 0 ? std::min(1.0, t / settings_.tractionRampTime) : 1.0;
+        const double c = solidPasses::TractionLoad::faceFactor(settings_.solid.momentum);
         return {f.has(fieldName::tractionStress) ? f.template get<real>(fieldName::tractionStress) : nullptr, f.count(),
-                real(2 * dp * dp * ramp)};
+                real(c * dp * dp * ramp)};
     }
 
     // a per-slot tensor array (empty: a view with perSlot.c = nullptr)

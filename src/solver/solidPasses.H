@@ -123,16 +123,23 @@ struct SolidStateView
 
 // Prescribed surface load of the traction zones (t_i: the "tractionStress"
 // field, set on the particles of the loaded face's surface layer): the force
-// 2 t_i dp^2 ramp(t) on each. Why 2: on a flat face the corrected gradient
-// makes sum_j V_j What_ij = -n/dp exactly (linear consistency with only the
-// layer below contributing normal components), so eq. (22) gives a surface
-// particle of uniform stress sigma the force 2 sigma.n dp^2; a load of
-// 2 t dp^2 holds sigma.n = t at the face (and 0 on an unloaded face).
+// c t_i dp^2 ramp(t) on each, c = faceFactor of the solid's momentum form.
+// The paper's eq. (22) (B_i on both stress terms): on a flat face the
+// corrected gradient makes sum_j V_j What_ij = -n/dp exactly (linear
+// consistency with only the layer below contributing normal components), so
+// it gives a surface particle of uniform stress sigma the force
+// 2 sigma.n dp^2, and a load of 2 t dp^2 holds sigma.n = t at the face; that
+// form does not conserve momentum there, so the body carries less than the
+// 2 t A applied (the mid-bar stress of the engine test: 1.27 t). The
+// conservative form's internal forces sum to zero, so the body carries all
+// of the applied load: t dp^2 per particle, t A in all (a factor 2 there
+// doubled the load: mid-bar 2.09 t before 2026-12-22).
 struct TractionLoad
 {
     const real* stress;  // 3 n, or nullptr without traction zones
     std::size_t n;
-    real areaTimesRamp;  // 2 dp^2 * min(1, t / rampTime)
+    real areaTimesRamp;  // c dp^2 * min(1, t / rampTime)
+    static double faceFactor(SolidMomentumForm form) { return form == SolidMomentumForm::conservative ? 1.0 : 2.0; }
     SPH_HD Vec3 force(std::size_t i) const
     {
         if (!stress) return Vec3();

@@ -291,11 +291,13 @@ struct BarResult
     double spacingMin, spacingMax;  // strain of successive layer pairs, time-averaged
 };
 
-BarResult barUnderTraction()
+BarResult barUnderTraction(SolidMomentumForm form = SolidMomentumForm::paper, double gamma = 0.25)
 {
     const Material m = rubber;
     const int nClamped = 2, nFree = 20, nx = nClamped + nFree, ny = 4, nz = 4;
     SolverSettings s = solidSettings(dp, m, Vec3T<double>(-0.1, -0.1, -0.1), Vec3T<double>(0.4, 0.1, 0.1));
+    s.solid.momentum = form;
+    s.solid.gamma = gamma;
     const double t = 1e-3 * m.E;
     const double period = 4 * nFree * dp / std::sqrt(m.E / m.rho0);  // clamped-free bar, first axial mode
     s.tractionRampTime = 5 * period;
@@ -392,6 +394,22 @@ TEST(SolidEngine, BarUnderRampedTractionCarriesUniaxialStress)
         EXPECT_NEAR(r.sigmaLateral, 0, 0.06 * r.t);  // traction-free sides; the artificial pressure adds 0.044 t
         EXPECT_NEAR(r.strainXX, r.sigmaXX / r.E, 0.05 * eps);
     }
+}
+
+// The conservative form conserves momentum, so the clamp takes all of the
+// applied load and the mid-bar section carries it exactly: t A from t dp^2
+// per loaded particle (a factor 2, as the paper's form needs at the face,
+// doubled it: 2.09 t). Without artificial pressure (its always repulsive
+// P^a adds about 4 % t): measured sigma_xx = 0.999 t, 1.041 t with the
+// default gamma 0.25 (FP32, 2026-12-22).
+TEST(SolidEngine, BarWithTheConservativeFormCarriesTheTractionExactly)
+{
+    const BarResult r = barUnderTraction(SolidMomentumForm::conservative, 0);
+    EXPECT_NEAR(r.sigmaXX, r.t, 0.02 * r.t);
+    EXPECT_NEAR(r.sigmaXX / r.strainXX, r.E, 0.05 * r.E);
+    const BarResult withPressure = barUnderTraction(SolidMomentumForm::conservative);
+    EXPECT_GT(withPressure.sigmaXX, 1.0 * withPressure.t);
+    EXPECT_LT(withPressure.sigmaXX, 1.08 * withPressure.t);
 }
 
 namespace
