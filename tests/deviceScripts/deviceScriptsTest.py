@@ -173,6 +173,23 @@ class BatchPacking(unittest.TestCase):
         # the scratch folder is gone
         self.assertEqual({n for n in os.listdir("/tmp") if n.startswith("gpuBatchStudy.")}, scratch_before)
 
+    def test_aStudyStoppedAtTheLimitStillBringsTheTableOfTheRunsItFinished(self):
+        study = os.path.join(self.tmp, "studyDict")
+        with open(study, "w") as f:
+            f.write('FoamFile { format ascii; class dictionary; object studyDict; }\n'
+                    'runs { short { "system/controlDict/endTime" 0.002; } long { "system/controlDict/endTime" 100; } }\n')
+        out = os.path.join(self.tmp, "out")
+        os.makedirs(out)
+        # 45 s: 30 s for the study, 10 of them kept back for the table
+        p = subprocess.run([GPUBATCH, "--build-dir", BUILD, "45", "study %s %s -device cpu" % (CASE, study)],
+                           capture_output=True, text=True, env=dict(os.environ, OUT=out), timeout=120)
+        self.assertEqual(p.returncode, 1, p.stdout + p.stderr)
+        self.assertIn("sphStudy stopped at the time limit", p.stdout)
+        with tarfile.open(os.path.join(out, "results.tgz")) as t:
+            table = t.extractfile("work/1/study.md").read().decode()
+        self.assertIn("| short | ok |", table)
+        self.assertNotIn("| long |", table)
+
     def test_aStudyWithoutItsDictionaryIsRefusedAndTheNextArgumentStillRuns(self):
         out = os.path.join(self.tmp, "out")
         os.makedirs(out)
