@@ -131,6 +131,15 @@ class BatchPacking(unittest.TestCase):
         if os.path.isdir(self.work) and not os.listdir(self.work):
             os.rmdir(self.work)
 
+    def study(self, runs):
+        """(a study dictionary with these runs, an empty output folder)"""
+        study = os.path.join(self.tmp, "studyDict")
+        with open(study, "w") as f:
+            f.write('FoamFile { format ascii; class dictionary; object studyDict; }\n' + runs + '\n')
+        out = os.path.join(self.tmp, "out")
+        os.makedirs(out)
+        return study, out
+
     def test_theOutputComesBackInOneArchive(self):
         out = os.path.join(self.tmp, "out")
         os.makedirs(out)
@@ -150,12 +159,7 @@ class BatchPacking(unittest.TestCase):
         self.assertIn("work/1/solve/" + LABEL + "/log.sphFsiFoam", names)
 
     def test_aStudyComesBackWithItsTablesAndLogsButNoStates(self):
-        study = os.path.join(self.tmp, "studyDict")
-        with open(study, "w") as f:
-            f.write('FoamFile { format ascii; class dictionary; object studyDict; }\n'
-                    'runs { short { "system/controlDict/endTime" 0.002; } }\n')
-        out = os.path.join(self.tmp, "out")
-        os.makedirs(out)
+        study, out = self.study('runs { short { "system/controlDict/endTime" 0.002; } }')
         scratch_before = {n for n in os.listdir("/tmp") if n.startswith("gpuBatchStudy.")}
         p = subprocess.run([GPUBATCH, "--build-dir", BUILD, "100", "study %s %s -device cpu" % (CASE, study)],
                            capture_output=True, text=True, env=dict(os.environ, OUT=out))
@@ -174,12 +178,8 @@ class BatchPacking(unittest.TestCase):
         self.assertEqual({n for n in os.listdir("/tmp") if n.startswith("gpuBatchStudy.")}, scratch_before)
 
     def test_aStudyStoppedAtTheLimitStillBringsTheTableOfTheRunsItFinished(self):
-        study = os.path.join(self.tmp, "studyDict")
-        with open(study, "w") as f:
-            f.write('FoamFile { format ascii; class dictionary; object studyDict; }\n'
-                    'runs { short { "system/controlDict/endTime" 0.002; } long { "system/controlDict/endTime" 100; } }\n')
-        out = os.path.join(self.tmp, "out")
-        os.makedirs(out)
+        study, out = self.study('runs { short { "system/controlDict/endTime" 0.002; } '
+                                'long { "system/controlDict/endTime" 100; } }')
         # 45 s: 30 s for the study, 10 of them kept back for the table
         p = subprocess.run([GPUBATCH, "--build-dir", BUILD, "45", "study %s %s -device cpu" % (CASE, study)],
                            capture_output=True, text=True, env=dict(os.environ, OUT=out), timeout=120)
