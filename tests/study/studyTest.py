@@ -199,6 +199,15 @@ class StudyRuns(Scratch):
             "constant/physicalProperties/gravity (0 0 -1)"])
         self.assertFalse(os.path.exists(os.path.join(self.dir, "out")))
 
+    def test_runsPicksSomeRunsInTheDictionarysOrder(self):
+        path = self.study_dict('runs { a { } b { "system/blockParticlesDict/dp" 0.02; } c { } }')
+        rc, out, err = run_study(CASE, path, "-list", "-runs", "c,b")
+        self.assertEqual(rc, 0, err)
+        self.assertEqual(out.splitlines(), ["b  system/blockParticlesDict/dp 0.02", "c  (case as is)"])
+        rc, _, err = run_study(CASE, path, "-list", "-runs", "b,d")
+        self.assertEqual(rc, 1)
+        self.assertIn("-runs b,d: no run called 'd'; the runs of %s: a b c" % path, err)
+
     def test_aCommandOfTheStudyRunsInTheRunFolder(self):
         # a command instead of the default pipeline; -device reaches it as SPH_DEVICE
         path = self.study_dict('runs { a { "system/controlDict/endTime" 0.002; } }\n'
