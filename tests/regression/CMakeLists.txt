@@ -31,14 +31,15 @@ sph_add_gtest(regressionTests
   TIMEOUT 1500)
 sph_regression_applications(regressionTests)
 
-# The coupled tutorials' coarse variants: 7-9 minutes each on one thread (the
-# 2-core VM of 2026-12-15; about 25 on the three times slower one of
-# 2026-12-20), so they get a timeout of their own and start first.
+# The coupled tutorials' coarse variants: 5-9 minutes each on one thread (the
+# 2-core VM of 2026-12-15 and 2026-12-22; about 25 on the three times slower
+# one of 2026-12-20), so they get a timeout of their own and start first.
 sph_add_gtest(coupledTutorialTests
   SOURCES
     regressionCase.cpp
     elasticObstacleTest.cpp
     breakingObstacleTest.cpp
+    notchedObstacleTest.cpp
   LIBS sphCaseIO sphDictionary
   LABELS regression
   TIMEOUT 3000
