@@ -175,6 +175,14 @@ class StudyRuns(Scratch):
         # both ran 20 steps: the finer one dominates
         self.assertIn("Pareto front of |front.rms| against steps (no other run has both lower or equal, "
                       "one lower): dp0.02_hOverDp1.3.", md)
+        # -report -runs: only the named rows of the same study.csv
+        rc, out, err = run_study(CASE, os.path.join(CASE, "system", "studyDict"), "-output", output, "-report",
+                                 "-runs", "dp0.02_hOverDp1.3")
+        self.assertEqual(rc, 0, out + err)
+        with open(os.path.join(output, "study.md")) as f:
+            md = f.read()
+        self.assertIn("| dp0.02_hOverDp1.3 |", md)
+        self.assertNotIn("| dp0.025_hOverDp1.3 |", md)
         rc, out, err = run_study(CASE, os.path.join(CASE, "system", "studyDict"), "-output",
                                  os.path.join(self.dir, "none"), "-report")
         self.assertEqual(rc, 1)
