@@ -347,7 +347,7 @@ class ShippedStudies(Scratch):
                                              "-list", "-output", os.path.join(self.dir, case + name))
                     self.assertEqual(rc, 0, err)
                     self.assertGreater(len(out.splitlines()), 0)
-        self.assertGreaterEqual(found, 8)
+        self.assertGreaterEqual(found, 12)
 
 
 if __name__ == "__main__":
