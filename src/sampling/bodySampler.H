@@ -7,6 +7,8 @@
 // columns above) also
 //   strainEnergy = sum_i V_i [ S_i:S_i / (4 mu) + p_i^2 / (2 K) ],  V_i = m_i / rho_i,
 //   totalEnergy  = kineticEnergy + strainEnergy,
+//   deviatoricEnergy = sum_i V_i S_i:S_i / (4 mu), volumetricEnergy = sum_i V_i p_i^2 / (2 K)
+//   (the two parts of strainEnergy: a drift of the density shows in the second),
 // the linear-elastic energy of the deviatoric stress S ("deviatoricStress",
 // real x6: xx yy zz xy yz xz, S:S = Sxx^2 + Syy^2 + Szz^2 + 2 (Sxy^2 + Syz^2 + Sxz^2))
 // and of the pressure p = K (rho/rho0 - 1) ("pressure"), with
@@ -38,7 +40,11 @@ public:
 private:
     // bulk and shear modulus of the body's material, from the case of `initial`
     void readModuli(const SampledState& initial);
-    double strainEnergy(const SampledState& state) const;
+    struct StrainEnergy
+    {
+        double deviatoric, volumetric;
+    };
+    StrainEnergy strainEnergy(const SampledState& state) const;
 
     Dictionary dict_;
     std::string bodyName_;

@@ -107,8 +107,7 @@ std::vector<std::string> BodySampler::columns() const
     c.push_back("mass");
     if (solid_)
     {
-        c.push_back("strainEnergy");
-        c.push_back("totalEnergy");
+        for (const char* n : {"strainEnergy", "totalEnergy", "deviatoricEnergy", "volumetricEnergy"}) c.push_back(n);
     }
     return c;
 }
@@ -122,14 +121,17 @@ std::vector<std::string> BodySampler::description() const
         d.push_back("strainEnergy = sum m/rho [S:S/(4 mu) + p^2/(2 K)] [J] of material " + material_ + ": K = " +
                     number(K_) + " Pa, mu = " + number(mu_) + " Pa; NaN where the state has no " + deviatoricStressField);
         d.push_back("totalEnergy = kineticEnergy + strainEnergy (no gravitational potential)");
+        d.push_back("deviatoricEnergy = sum m/rho S:S/(4 mu), volumetricEnergy = sum m/rho p^2/(2 K) [J]: the two parts of "
+                    "strainEnergy");
     }
     return d;
 }
 
-double BodySampler::strainEnergy(const SampledState& s) const
+BodySampler::StrainEnergy BodySampler::strainEnergy(const SampledState& s) const
 {
     const FieldArray* S = s.fields.find(deviatoricStressField);
-    if (!S) return std::numeric_limits<double>::quiet_NaN();
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    if (!S) return {nan, nan};
     if (S->components != 6)
         throw FatalError("Bad field", "field '" + std::string(deviatoricStressField) + "' of state " + s.path + " has " +
                                           std::to_string(S->components) + " components, expected 6 (xx yy zz xy yz xz)",
@@ -138,13 +140,15 @@ double BodySampler::strainEnergy(const SampledState& s) const
     const FieldArray& mass = stateField(s, fieldName::mass);
     const FieldArray& rho = stateField(s, fieldName::density);
     const FieldArray& p = stateField(s, fieldName::pressure);
-    double energy = 0;
+    StrainEnergy energy{0, 0};
     for (std::size_t i = 0; i < body.count(); ++i)
     {
         if (valueAsDouble(body, 0, i) != body_) continue;
         const SymMat3T<double> Si(valueAsDouble(*S, 0, i), valueAsDouble(*S, 1, i), valueAsDouble(*S, 2, i),
                                   valueAsDouble(*S, 3, i), valueAsDouble(*S, 4, i), valueAsDouble(*S, 5, i));
-        energy += elasticEnergy(valueAsDouble(mass, 0, i), valueAsDouble(rho, 0, i), Si, valueAsDouble(p, 0, i), mu_, K_);
+        const double mi = valueAsDouble(mass, 0, i), rhoi = valueAsDouble(rho, 0, i);
+        energy.deviatoric += deviatoricEnergy(mi, rhoi, Si, mu_);
+        energy.volumetric += volumetricEnergy(mi, rhoi, valueAsDouble(p, 0, i), K_);
     }
     return energy;
 }
@@ -178,9 +182,9 @@ std::vector<double> BodySampler::sample(const SampledState& s)
     std::vector<double> row = {c[0] / m, c[1] / m, c[2] / m, lo[0], lo[1], lo[2], hi[0], hi[1], hi[2], ke, m};
     if (solid_)
     {
-        const double se = strainEnergy(s);
-        row.push_back(se);
-        row.push_back(ke + se);
+        const StrainEnergy e = strainEnergy(s);
+        const double se = e.deviatoric + e.volumetric;
+        for (double v : {se, ke + se, e.deviatoric, e.volumetric}) row.push_back(v);
     }
     return row;
 }

@@ -130,14 +130,16 @@ TEST(SolverFunctions, SolidBodyEnergiesInTheLoopEqualThoseOfTheWrittenStates)
     ASSERT_EQ(post.size(), inLoop.size());
     for (std::size_t k = 0; k < post.size(); ++k) EXPECT_EQ(post[k].substr(17), inLoop[k].substr(17)) << k;
     // the columns after time: 9 of the box and centre, kineticEnergy, mass,
-    // strainEnergy, totalEnergy; the plate is released from its bending
-    // mode's velocity, so its strain energy grows from zero
+    // strainEnergy, totalEnergy, deviatoricEnergy, volumetricEnergy; the
+    // plate is released from its bending mode's velocity, so its strain
+    // energy grows from zero
     std::istringstream last(inLoop.back());
     std::vector<double> v;
     for (double x; last >> x;) v.push_back(x);
-    ASSERT_EQ(v.size(), 14u) << inLoop.back();
+    ASSERT_EQ(v.size(), 16u) << inLoop.back();
     EXPECT_GT(v[12], 0.0);
     EXPECT_NEAR(v[13], v[10] + v[12], 1e-6 * v[13]);
+    EXPECT_NEAR(v[14] + v[15], v[12], 1e-6 * v[12]);
 }
 
 TEST(SolverFunctions, BadEntriesAndMissingOutputAreLocatedErrors)

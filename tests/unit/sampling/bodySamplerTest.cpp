@@ -89,21 +89,26 @@ TEST(BodySampler, solidBodyAddsStrainAndTotalEnergy)
     auto b = newSampler("gate", Dictionary::parseString("type body; body gate;"));
     b->start(s);
     const std::vector<std::string> c = b->columns();
-    ASSERT_EQ(c.size(), 13u);
+    ASSERT_EQ(c.size(), 15u);
     EXPECT_EQ(c[11], "strainEnergy");
     EXPECT_EQ(c[12], "totalEnergy");
+    EXPECT_EQ(c[13], "deviatoricEnergy");
+    EXPECT_EQ(c[14], "volumetricEnergy");
     const std::vector<double> r = b->sample(s);
-    ASSERT_EQ(r.size(), 13u);
+    ASSERT_EQ(r.size(), 15u);
     const double E = 2e6, nu = 0.3975;
     const double K = E / (3 * (1 - 2 * nu)), mu = E / (2 * (1 + nu));
     // S:S = 100^2 + 50^2 + 50^2 + 2 (30^2 + 10^2) = 17000 and 2 * 40^2 = 3200; V = m/rho
-    const double strain = 2.0 / 1000 * (17000 / (4 * mu) + 200.0 * 200 / (2 * K)) +
-                          1.0 / 1250 * (3200 / (4 * mu) + 100.0 * 100 / (2 * K));
+    const double deviatoric = 2.0 / 1000 * 17000 / (4 * mu) + 1.0 / 1250 * 3200 / (4 * mu);
+    const double volumetric = 2.0 / 1000 * 200.0 * 200 / (2 * K) + 1.0 / 1250 * 100.0 * 100 / (2 * K);
+    const double strain = deviatoric + volumetric;
     EXPECT_NEAR(r[11], strain, 1e-12 * strain);
     EXPECT_EQ(r[9], 0.5 * 2 * 9);  // kinetic energy of the gate alone
     EXPECT_NEAR(r[12], 9 + strain, 1e-12 * (9 + strain));
+    EXPECT_NEAR(r[13], deviatoric, 1e-12 * deviatoric);
+    EXPECT_NEAR(r[14], volumetric, 1e-12 * volumetric);
     const std::vector<std::string> d = b->description();
-    ASSERT_EQ(d.size(), 3u);
+    ASSERT_EQ(d.size(), 4u);
     EXPECT_NE(d[1].find("of material steel"), std::string::npos) << d[1];
     EXPECT_NE(d[2].find("no gravitational potential"), std::string::npos) << d[2];
 }
@@ -115,10 +120,9 @@ TEST(BodySampler, strainEnergyIsNaNWithoutTheStressField)
     auto b = newSampler("gate", Dictionary::parseString("type body; body gate;"));
     b->start(stressedState(dir, false));
     const std::vector<double> r = b->sample(stressedState(dir, false));
-    ASSERT_EQ(r.size(), 13u);
+    ASSERT_EQ(r.size(), 15u);
     EXPECT_EQ(r[9], 9);
-    EXPECT_TRUE(std::isnan(r[11]));
-    EXPECT_TRUE(std::isnan(r[12]));
+    for (int k = 11; k < 15; ++k) EXPECT_TRUE(std::isnan(r[k])) << k;
 }
 
 TEST(BodySampler, fluidBodyKeepsItsColumns)
